@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.22)
+project(varplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VARPLAN_WERROR "Treat compiler warnings as errors" OFF)
+option(VARPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VARPLAN_BUILD_TESTS "Build the tests" ON)
+option(VARPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+include(GNUInstallDirs)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(VARPLAN_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(VARPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Build-tree layout mirrors the install layout, so the plugin loader finds the
+# plugins beside the core library in both (lib/varplan/plugins).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(VARPLAN_PLUGIN_SUBDIR ${CMAKE_INSTALL_LIBDIR}/varplan/plugins)
+set(VARPLAN_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${VARPLAN_PLUGIN_SUBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(VarplanPlugin)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(tools)
+
+if(VARPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/varplanConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/varplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/varplan)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/varplanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/varplanConfig.cmake
+              ${PROJECT_BINARY_DIR}/varplanConfigVersion.cmake
+              cmake/VarplanPlugin.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/varplan)
+install(EXPORT varplanTargets NAMESPACE varplan::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/varplan)

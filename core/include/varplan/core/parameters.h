@@ -1,0 +1,58 @@
+#pragma once
+/** \file
+ * \brief Typed, validated parameters of a plugin, read from its problem-file section.
+ */
+#include <cstdint>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace varplan {
+
+using ParameterValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>>;
+
+/** \brief What a parameter's number measures; Angle values are converted from the
+ *  problem's angle_unit to radians before the plugin sees them. */
+enum class ParameterUnit { None, Angle };
+
+/** \brief Declaration of one parameter: its name, type (that of the default) and meaning. */
+struct ParameterSpec {
+  std::string name;
+  ParameterValue default_value;
+  std::string description;
+  ParameterUnit unit = ParameterUnit::None;
+};
+
+/** \brief Effective parameter values of one plugin, with where each came from. */
+class ParameterSet {
+ public:
+  ParameterSet() = default;
+  /** \brief All defaults of the given specs, located at `section`. */
+  explicit ParameterSet(const std::vector<ParameterSpec>& specs, std::string section = {});
+
+  void set(const std::string& name, ParameterValue value, std::string where);
+
+  bool has(const std::string& name) const { return values_.count(name) != 0; }
+  double getDouble(const std::string& name) const;
+  std::int64_t getInt(const std::string& name) const;
+  bool getBool(const std::string& name) const;
+  const std::string& getString(const std::string& name) const;
+  const std::vector<double>& getVector(const std::string& name) const;
+
+  /** \brief Where a value came from (file:line, --set argument or "default"), for errors. */
+  std::string where(const std::string& name) const;
+  const std::map<std::string, ParameterValue>& values() const { return values_; }
+
+ private:
+  const ParameterValue& at(const std::string& name) const;
+
+  std::string section_;
+  std::map<std::string, ParameterValue> values_;
+  std::map<std::string, std::string> where_;
+};
+
+/** \brief A parameter value as text (for listings and error messages). */
+std::string toString(const ParameterValue& value);
+
+}  // namespace varplan

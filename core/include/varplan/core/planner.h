@@ -1,0 +1,108 @@
+#pragma once
+/** \file
+ * \brief The planning pipeline: plugins loaded by name, seed, optimisation, certification.
+ */
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "varplan/core/path_checker.h"
+#include "varplan/core/plugin_registry.h"
+#include "varplan/core/problem.h"
+#include "varplan/core/termination.h"
+
+namespace varplan {
+
+/** \brief The robot, its collision backend and checker, built from a problem's plugins.
+ *  Members are declared so that the backend dies before the robot it references. */
+struct Scene {
+  std::unique_ptr<RobotModel> robot;
+  std::unique_ptr<CollisionBackend> backend;
+  std::unique_ptr<PathChecker> checker;
+  std::string robot_plugin;
+  std::string collision_plugin;
+};
+
+/** \brief The selected seed planner's and solver's validated parameters. */
+struct ResolvedPlugins {
+  ParameterSet seed_parameters;
+  ParameterSet solver_parameters;     ///< empty when plugins.solver is "none"
+  std::vector<std::string> warnings;  ///< sections of plugins that are not installed
+};
+/** \brief Checks that the selected seed planner and solver exist and that their problem-file
+ *  sections are valid; throws InputError naming the plugin or the key otherwise. */
+ResolvedPlugins resolvePlugins(const Problem& problem, const PluginRegistry& registry);
+
+/** \brief Instantiates the robot model and collision backend the problem selects. */
+Scene buildScene(const Problem& problem, const PluginRegistry& registry);
+
+/** \brief Problem start/goal values converted to internal units (radians, metres);
+ *  throws InputError for a wrong count or a non-finite value. */
+Configuration toInternal(const Problem& problem, const RobotModel& robot, const std::vector<double>& values,
+                         const std::string& key);
+/** \brief Internal configuration to the problem's angle unit. */
+std::vector<double> toProblemUnits(const Problem& problem, const RobotModel& robot, const Configuration& q);
+
+/** \brief Clearance and validity of one end configuration. */
+struct EndpointReport {
+  std::string name;  ///< "start" or "goal"
+  bool within_limits = true;
+  int violated_joint = -1;
+  DistanceResult distance;
+};
+/** \brief Why check() failed, or nothing. */
+struct CheckReport {
+  EndpointReport start;
+  EndpointReport goal;
+  bool ok() const;
+  std::string problemDescription() const;  ///< empty when ok()
+};
+/** \brief Builds the scene and checks that start and goal are within limits and free. */
+CheckReport checkEndpoints(const Problem& problem, const Scene& scene);
+
+enum class PlanStatus { Success, NoSeed, OptimizerFailed, InvalidInput, InternalError };
+/** \brief The contract's status string ("success", "no_seed", ...). */
+std::string toString(PlanStatus status);
+/** \brief The contract's exit code for a status (0, 1, 2, 3). */
+int exitCode(PlanStatus status);
+
+/** \brief Length and certified clearance of one path (length in the problem's units). */
+struct PathSummary {
+  double path_length = 0.0;
+  double min_distance = 0.0;
+  std::size_t points = 0;
+  double time_s = 0.0;
+};
+
+struct OptimizationSummary {
+  PathSummary path;
+  int iterations = 0;
+  bool converged = false;
+  std::string stopped_by;
+  bool ran = false;  ///< false when plugins.solver is "none"
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::InternalError;
+  std::string message;
+  int dof = 0;
+  PluginSelection plugins;  ///< effective names
+  std::string seed_status;
+  std::optional<PathSummary> seed;
+  OptimizationSummary optimized;
+  Path seed_path;                                 ///< problem units; first/last exactly start/goal
+  Path path;                                      ///< the returned path, problem units
+  std::map<std::string, std::string> parameters;  ///< every effective parameter, as text
+};
+
+struct PlanOptions {
+  const CancelToken* cancel = nullptr;
+  std::function<void(const std::string&)> progress;  ///< progress messages (the CLI prints them)
+};
+
+/** \brief Runs the whole pipeline. Throws InputError for invalid input (including a start
+ *  or goal in collision); every other outcome is a status in the result. */
+PlanResult plan(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options = {});
+
+}  // namespace varplan

@@ -1,0 +1,277 @@
+#include "varplan/core/planner.h"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "plugin_parameters.h"
+#include "varplan/core/errors.h"
+#include "varplan/core/path_utils.h"
+
+namespace varplan {
+namespace {
+
+double angleScale(const Problem& problem) {
+  return problem.angle_unit == AngleUnit::Degrees ? 180.0 / std::numbers::pi : 1.0;
+}
+
+std::string locate(const Problem& problem, const std::string& key) {
+  if (problem.file.empty()) return key;
+  return problem.locator.where(key, YAML::Node());
+}
+
+std::string formatDouble(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+Path toProblemPath(const Problem& problem, const RobotModel& robot, const Path& path) {
+  Path out;
+  out.reserve(path.size());
+  for (const Configuration& q : path) {
+    const std::vector<double> values = toProblemUnits(problem, robot, q);
+    out.push_back(Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
+  }
+  // The contract: the path begins and ends exactly at the values of the problem file.
+  if (!out.empty()) {
+    out.front() = Eigen::Map<const Eigen::VectorXd>(problem.start.data(),
+                                                    static_cast<Eigen::Index>(problem.start.size()));
+    out.back() = Eigen::Map<const Eigen::VectorXd>(problem.goal.data(),
+                                                   static_cast<Eigen::Index>(problem.goal.size()));
+  }
+  return out;
+}
+
+PathSummary summarise(const Problem& problem, const Scene& scene, const Path& internal, double seconds) {
+  PathSummary summary;
+  summary.path_length = pathLength(toProblemPath(problem, *scene.robot, internal));
+  summary.min_distance = scene.checker->pathDistance(internal).lower_bound;
+  summary.points = internal.size();
+  summary.time_s = seconds;
+  return summary;
+}
+
+void recordParameters(const std::string& prefix, const ParameterSet& set, PlanResult& result) {
+  for (const auto& [name, value] : set.values()) result.parameters[prefix + "." + name] = toString(value);
+}
+
+void recordCommonParameters(const Problem& problem, PlanResult& result) {
+  const VariationalOptions& v = problem.variational;
+  result.parameters["padding"] = formatDouble(problem.padding);
+  result.parameters["seed_planner.rng_seed"] = std::to_string(problem.rng_seed);
+  result.parameters["seed_planner.time_limit"] = formatDouble(problem.time_limit);
+  result.parameters["variational.formulation"] = v.formulation;
+  result.parameters["variational.potential"] = v.potential;
+  result.parameters["variational.c1"] = formatDouble(v.c1);
+  result.parameters["variational.c2"] = formatDouble(v.c2);
+  result.parameters["variational.d0"] =
+      formatDouble(v.d0.value_or(problem.plugins.robot == "urdf" ? 0.001 : 0.1));
+  result.parameters["variational.max_iterations"] = std::to_string(v.max_iterations);
+  result.parameters["variational.tolerance"] = formatDouble(v.tolerance);
+  result.parameters["variational.mesh_points"] = std::to_string(v.mesh_points);
+  std::string weights = "[";
+  for (std::size_t k = 0; k < v.weights.size(); ++k) weights += (k ? ", " : "") + formatDouble(v.weights[k]);
+  result.parameters["variational.weights"] = v.weights.empty() ? "identity" : weights + "]";
+}
+
+void warn(const PlanOptions& options, const std::string& message) {
+  if (options.progress) options.progress("warning: " + message);
+}
+
+}  // namespace
+
+ResolvedPlugins resolvePlugins(const Problem& problem, const PluginRegistry& registry) {
+  ResolvedPlugins resolved;
+  const PluginInfo& seed =
+      registry.info(PluginKind::SeedPlanner, problem.plugins.seed, locate(problem, "plugins.seed"));
+  resolved.seed_parameters =
+      detail::pluginParameters(problem, seed, "seed_planner", problem.seed_planner_sections);
+  if (problem.plugins.solver != "none") {
+    const PluginInfo& solver =
+        registry.info(PluginKind::BvpSolver, problem.plugins.solver, locate(problem, "plugins.solver"));
+    resolved.solver_parameters =
+        detail::pluginParameters(problem, solver, "bvp_solver", problem.bvp_solver_sections);
+  }
+  for (const std::string& section : detail::sectionsWithoutPlugin(
+           registry, PluginKind::SeedPlanner, "seed_planner", problem.seed_planner_sections)) {
+    resolved.warnings.push_back(section + " configures a seed planner that is not installed; ignored");
+  }
+  for (const std::string& section : detail::sectionsWithoutPlugin(
+           registry, PluginKind::BvpSolver, "bvp_solver", problem.bvp_solver_sections)) {
+    resolved.warnings.push_back(section + " configures a BVP solver that is not installed; ignored");
+  }
+  return resolved;
+}
+
+Scene buildScene(const Problem& problem, const PluginRegistry& registry) {
+  Scene scene;
+  scene.robot_plugin = problem.plugins.robot;
+  scene.collision_plugin = problem.plugins.collision;
+  scene.robot =
+      registry.createRobotModel(problem.plugins.robot, problem.robot, locate(problem, "plugins.robot"));
+  CollisionOptions options;
+  options.padding = problem.padding;
+  scene.backend = registry.createCollisionBackend(problem.plugins.collision, *scene.robot, problem.world,
+                                                  options, locate(problem, "plugins.collision"));
+  scene.checker = std::make_unique<PathChecker>(*scene.robot, *scene.backend);
+  return scene;
+}
+
+Configuration toInternal(const Problem& problem, const RobotModel& robot, const std::vector<double>& values,
+                         const std::string& key) {
+  if (static_cast<int>(values.size()) != robot.dof()) {
+    throw InputError(locate(problem, key), key + " has " + std::to_string(values.size()) +
+                                               " values but the robot has " + std::to_string(robot.dof()) +
+                                               " joints");
+  }
+  Configuration q(robot.dof());
+  for (int j = 0; j < robot.dof(); ++j) {
+    if (!std::isfinite(values[j])) throw InputError(locate(problem, key), key + " has a non-finite value");
+    q[j] = robot.jointKind(j) == JointKind::Revolute ? values[j] / angleScale(problem) : values[j];
+  }
+  return q;
+}
+
+std::vector<double> toProblemUnits(const Problem& problem, const RobotModel& robot, const Configuration& q) {
+  std::vector<double> out(static_cast<std::size_t>(q.size()));
+  for (int j = 0; j < robot.dof(); ++j) {
+    out[j] = robot.jointKind(j) == JointKind::Revolute ? q[j] * angleScale(problem) : q[j];
+  }
+  return out;
+}
+
+bool CheckReport::ok() const {
+  return start.within_limits && goal.within_limits && start.distance.distance > 0.0 &&
+         goal.distance.distance > 0.0;
+}
+
+std::string CheckReport::problemDescription() const {
+  std::ostringstream out;
+  for (const EndpointReport* end : {&start, &goal}) {
+    if (!end->within_limits) {
+      out << end->name << " is outside the joint limits (joint " << end->violated_joint + 1 << ")";
+      return out.str();
+    }
+    if (end->distance.distance <= 0.0) {
+      out << end->name << " is in collision (distance " << end->distance.distance << ")";
+      return out.str();
+    }
+  }
+  return {};
+}
+
+CheckReport checkEndpoints(const Problem& problem, const Scene& scene) {
+  CheckReport report;
+  auto inspect = [&](const std::vector<double>& values, const std::string& name) {
+    EndpointReport end;
+    end.name = name;
+    const Configuration q = toInternal(problem, *scene.robot, values, name);
+    for (int j = 0; j < scene.robot->dof() && end.within_limits; ++j) {
+      const JointLimit limit = scene.robot->jointLimit(j);
+      if (q[j] < limit.lower || q[j] > limit.upper) {
+        end.within_limits = false;
+        end.violated_joint = j;
+      }
+    }
+    end.distance = scene.backend->distance(q);
+    return end;
+  };
+  report.start = inspect(problem.start, "start");
+  report.goal = inspect(problem.goal, "goal");
+  return report;
+}
+
+std::string toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Success: return "success";
+    case PlanStatus::NoSeed: return "no_seed";
+    case PlanStatus::OptimizerFailed: return "optimizer_failed";
+    case PlanStatus::InvalidInput: return "invalid_input";
+    case PlanStatus::InternalError: return "internal_error";
+  }
+  return "internal_error";
+}
+
+int exitCode(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Success: return 0;
+    case PlanStatus::NoSeed:
+    case PlanStatus::OptimizerFailed: return 1;
+    case PlanStatus::InvalidInput: return 2;
+    case PlanStatus::InternalError: return 3;
+  }
+  return 3;
+}
+
+PlanResult plan(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options) {
+  PlanResult result;
+  result.plugins = problem.plugins;
+  recordCommonParameters(problem, result);
+
+  const ResolvedPlugins resolved = resolvePlugins(problem, registry);
+  recordParameters("seed_planner." + problem.plugins.seed, resolved.seed_parameters, result);
+  const bool optimise = problem.plugins.solver != "none";
+  if (optimise) recordParameters("bvp_solver." + problem.plugins.solver, resolved.solver_parameters, result);
+  for (const std::string& warning : resolved.warnings) warn(options, warning);
+
+  Scene scene = buildScene(problem, registry);
+  result.dof = scene.robot->dof();
+  const CheckReport check = checkEndpoints(problem, scene);
+  if (!check.ok()) {
+    const std::string key =
+        check.start.within_limits && check.start.distance.distance > 0.0 ? "goal" : "start";
+    throw InputError(locate(problem, key), check.problemDescription());
+  }
+
+  std::unique_ptr<SeedPlanner> seed_planner = registry.createSeedPlanner(problem.plugins.seed);
+  SeedPlannerRequest request{*scene.checker,
+                             toInternal(problem, *scene.robot, problem.start, "start"),
+                             toInternal(problem, *scene.robot, problem.goal, "goal"),
+                             resolved.seed_parameters,
+                             problem.rng_seed,
+                             Termination(problem.time_limit, options.cancel)};
+  const auto seed_start = std::chrono::steady_clock::now();
+  if (options.progress) options.progress("seed: running " + problem.plugins.seed);
+  SeedResult seed = seed_planner->plan(request);
+  const double seed_seconds = secondsSince(seed_start);
+  result.seed_status = toString(seed.status);
+  if (seed.status != SeedStatus::Found) {
+    result.status = PlanStatus::NoSeed;
+    result.message = "seed planner " + problem.plugins.seed + " found no path (" + toString(seed.status) +
+                     (seed.message.empty() ? "" : ": " + seed.message) + ")";
+    return result;
+  }
+  result.seed = summarise(problem, scene, seed.path, seed_seconds);
+  result.seed_path = toProblemPath(problem, *scene.robot, seed.path);
+  if (!(result.seed->min_distance > 0.0) || !scene.checker->pathFree(seed.path)) {
+    result.status = PlanStatus::NoSeed;
+    result.message = "seed planner " + problem.plugins.seed + " returned a path that is not certified free";
+    return result;
+  }
+  if (options.progress) {
+    options.progress("seed: " + std::to_string(seed.path.size()) + " points, length " +
+                     formatDouble(result.seed->path_length));
+  }
+
+  if (optimise) {
+    // The variational optimiser is wired in by the optimiser issue; until then a
+    // selected solver cannot be run, and the pipeline says so instead of pretending.
+    result.status = PlanStatus::OptimizerFailed;
+    result.message =
+        "solver '" + problem.plugins.solver + "' is registered but the variational optimiser is not built";
+    result.path = result.seed_path;
+    return result;
+  }
+  if (options.progress)
+    options.progress("optimiser: none selected (plugins.solver: none); returning the seed");
+  result.optimized.ran = false;
+  result.optimized.stopped_by = "not_run";
+  result.path = result.seed_path;
+  result.status = PlanStatus::Success;
+  return result;
+}
+
+}  // namespace varplan

@@ -1,0 +1,3 @@
+add_subdirectory(planar_chain)
+add_subdirectory(planar_polygon)
+add_subdirectory(straight_line)

@@ -1,0 +1,6 @@
+# The distance routines and backend are a static library too, for unit tests and benchmarks.
+add_library(varplan_planar_polygon_backend STATIC convex_distance.cpp planar_polygon_backend.cpp)
+target_include_directories(varplan_planar_polygon_backend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(varplan_planar_polygon_backend PUBLIC varplan_core)
+set_target_properties(varplan_planar_polygon_backend PROPERTIES CXX_VISIBILITY_PRESET hidden)
+varplan_add_plugin(planar_polygon SOURCES planar_polygon_plugin.cpp LIBRARIES varplan_planar_polygon_backend)

@@ -1,0 +1,1 @@
+varplan_add_plugin(straight_line SOURCES straight_line_planner.cpp)

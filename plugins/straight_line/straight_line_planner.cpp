@@ -1,0 +1,41 @@
+// The straight joint-space segment from start to goal, resampled: the paper's
+// suggested initial guess for later work, and a baseline for tests.
+#include "varplan/core/errors.h"
+#include "varplan/core/path_utils.h"
+#include "varplan/core/plugin_api.h"
+
+namespace varplan {
+namespace {
+
+constexpr std::int64_t kDefaultPoints = 25;
+
+class StraightLinePlanner final : public SeedPlanner {
+ protected:
+  SeedResult doPlan(const SeedPlannerRequest& request) override {
+    const std::int64_t points = request.parameters.getInt("points");
+    if (points < 2) throw InputError(request.parameters.where("points"), "points must be at least 2");
+    SeedResult result;
+    result.milestones = 2;
+    const ContinuousDistance clearance = request.checker.segmentDistance(request.start, request.goal);
+    if (clearance.collides()) {
+      result.status = SeedStatus::Infeasible;
+      result.message = "the straight segment from start to goal collides (distance " +
+                       std::to_string(clearance.upper_bound) + ")";
+      return result;
+    }
+    result.status = SeedStatus::Found;
+    result.path = straightPath(request.start, request.goal, static_cast<std::size_t>(points));
+    return result;
+  }
+};
+
+}  // namespace
+}  // namespace varplan
+
+VARPLAN_REGISTER_PLUGINS(registrar) {
+  registrar.addSeedPlanner("straight_line",
+                           "the straight joint-space segment from start to goal, if it is collision-free",
+                           {{"points", varplan::kDefaultPoints, "number of evenly spaced path points (>= 2)",
+                             varplan::ParameterUnit::None}},
+                           [] { return std::make_unique<varplan::StraightLinePlanner>(); });
+}

@@ -1,0 +1,14 @@
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The CLI's pieces as a library, so tests can exercise them without a process.
+add_library(varplan_cli STATIC
+  varplan/result_json.cpp
+  varplan/svg_writer.cpp
+  varplan/commands.cpp)
+target_include_directories(varplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(varplan_cli PUBLIC varplan_core nlohmann_json::nlohmann_json CLI11::CLI11)
+
+add_executable(varplan varplan/main.cpp)
+target_link_libraries(varplan PRIVATE varplan_cli)
+install(TARGETS varplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,187 @@
+#include "varplan/commands.h"
+
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iomanip>
+
+#include "varplan/core/errors.h"
+#include "varplan/core/path_utils.h"
+#include "varplan/result_json.h"
+#include "varplan/svg_writer.h"
+
+namespace varplan::cli {
+namespace {
+
+struct PlanArguments {
+  std::string problem;
+  std::string json;
+  std::string svg;
+  std::vector<std::string> sets;
+  double max_step = 0.0;
+  bool quiet = false;
+};
+
+PluginRegistry loadRegistry() {
+  PluginRegistry registry;
+  registry.loadFrom(PluginRegistry::defaultSearchPath());
+  return registry;
+}
+
+void writeFile(const std::string& path, const std::string& text, const std::string& option) {
+  std::ofstream file(path);
+  if (!file) throw InputError(option + " " + path, "cannot write the file");
+  file << text;
+}
+
+void emit(const nlohmann::json& document, const std::string& json_path, std::ostream& out) {
+  if (json_path.empty()) {
+    out << document.dump(2) << '\n';
+  } else {
+    writeFile(json_path, document.dump(2) + "\n", "--json");
+  }
+}
+
+int runPlan(const PlanArguments& args, std::ostream& out, std::ostream& err) {
+  try {
+    const PluginRegistry registry = loadRegistry();
+    const Problem problem = loadProblem(args.problem, args.sets);
+    PlanOptions options;
+    if (!args.quiet)
+      options.progress = [&err](const std::string& message) { err << "varplan: " << message << '\n'; };
+    PlanResult result = plan(problem, registry, options);
+    if (args.max_step > 0.0 && !result.path.empty()) result.path = densifyPath(result.path, args.max_step);
+    if (!args.svg.empty() && !result.path.empty()) {
+      const Scene scene = buildScene(problem, registry);
+      writeFile(args.svg, planSvg(problem, scene, result), "--svg");
+    }
+    emit(resultJson(problem, result), args.json, out);
+    if (!args.quiet)
+      err << "varplan: " << toString(result.status) << (result.message.empty() ? "" : ": " + result.message)
+          << '\n';
+    return exitCode(result.status);
+  } catch (const InputError& error) {
+    err << "varplan: error: " << error.what() << '\n';
+    try {
+      emit(failureJson(args.problem, PlanStatus::InvalidInput, error.what()), args.json, out);
+    } catch (const InputError&) {
+    }
+    return exitCode(PlanStatus::InvalidInput);
+  } catch (const std::exception& error) {
+    err << "varplan: internal error: " << error.what() << '\n';
+    emit(failureJson(args.problem, PlanStatus::InternalError, error.what()), "", out);
+    return exitCode(PlanStatus::InternalError);
+  }
+}
+
+void printEndpoint(const EndpointReport& end, const RobotModel& robot, std::ostream& out) {
+  out << end.name << ": ";
+  if (!end.within_limits) {
+    out << "outside the limits of joint " << end.violated_joint + 1 << '\n';
+    return;
+  }
+  const DistanceResult& d = end.distance;
+  out << "clearance " << d.distance;
+  if (d.body_a.kind == BodyRef::Kind::RobotLink) {
+    out << " (" << robot.linkName(d.body_a.index) << " to ";
+    if (d.body_b.kind == BodyRef::Kind::RobotLink)
+      out << robot.linkName(d.body_b.index);
+    else if (d.body_b.kind == BodyRef::Kind::Bounds)
+      out << "workspace bounds";
+    else
+      out << "obstacle " << d.body_b.index + 1;
+    out << ')';
+  }
+  out << (d.distance > 0.0 ? "" : "  IN COLLISION") << '\n';
+}
+
+int runCheck(const std::string& file, const std::vector<std::string>& sets, std::ostream& out,
+             std::ostream& err) {
+  try {
+    const PluginRegistry registry = loadRegistry();
+    const Problem problem = loadProblem(file, sets);
+    const ResolvedPlugins resolved = resolvePlugins(problem, registry);
+    for (const std::string& warning : resolved.warnings) err << "varplan: warning: " << warning << '\n';
+    const Scene scene = buildScene(problem, registry);
+    const CheckReport report = checkEndpoints(problem, scene);
+    out << file << ": " << scene.robot->dof() << " joints, " << problem.world.obstacles.size()
+        << " obstacles, plugins " << problem.plugins.robot << '/' << problem.plugins.collision << '/'
+        << problem.plugins.seed << '/' << problem.plugins.solver << '\n';
+    printEndpoint(report.start, *scene.robot, out);
+    printEndpoint(report.goal, *scene.robot, out);
+    if (!report.ok()) {
+      err << "varplan: error: " << file << ": " << report.problemDescription() << '\n';
+      return 2;
+    }
+    out << "ok\n";
+    return 0;
+  } catch (const InputError& error) {
+    err << "varplan: error: " << error.what() << '\n';
+    return 2;
+  } catch (const std::exception& error) {
+    err << "varplan: internal error: " << error.what() << '\n';
+    return 3;
+  }
+}
+
+int runPlugins(std::ostream& out) {
+  const PluginRegistry registry = loadRegistry();
+  out << "searched:";
+  for (const auto& directory : registry.searchedDirectories()) out << ' ' << directory.string();
+  out << '\n';
+  for (const PluginInfo& info : registry.plugins()) {
+    out << std::left << std::setw(10) << toString(info.kind) << std::setw(16) << info.name << ' '
+        << (info.library.empty() ? "(built in)" : info.library.string()) << "\n    " << info.description
+        << '\n';
+    for (const ParameterSpec& spec : info.parameters) {
+      out << "    " << spec.name << " = " << toString(spec.default_value) << ": " << spec.description << '\n';
+    }
+  }
+  for (const BrokenPlugin& broken : registry.brokenPlugins()) {
+    out << "unusable " << broken.library.string() << ": " << broken.reason << '\n';
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"varplan: variational path planning for robot arms"};
+  app.require_subcommand(1);
+  PlanArguments plan_args;
+  CLI::App* plan_cmd = app.add_subcommand("plan", "plan a path for a problem file");
+  plan_cmd->add_option("problem", plan_args.problem, "problem YAML file")->required();
+  plan_cmd->add_option("--json", plan_args.json, "write the result JSON here instead of stdout");
+  plan_cmd->add_option("--svg", plan_args.svg, "write an SVG picture of the plan (planar robots)");
+  plan_cmd->add_option("--set", plan_args.sets, "override a problem key: section.key=value")->take_all();
+  plan_cmd->add_option("--max-step", plan_args.max_step,
+                       "densify the path: no joint moves more than this (angle_unit)");
+  plan_cmd->add_flag("--quiet", plan_args.quiet, "no progress messages on stderr");
+
+  std::string check_file;
+  std::vector<std::string> check_sets;
+  CLI::App* check_cmd =
+      app.add_subcommand("check", "validate a problem and its files; report start/goal clearance");
+  check_cmd->add_option("problem", check_file, "problem YAML file")->required();
+  check_cmd->add_option("--set", check_sets, "override a problem key: section.key=value")->take_all();
+
+  CLI::App* plugins_cmd =
+      app.add_subcommand("plugins", "list the registered plugins and where they came from");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    out << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    err << "varplan: error: " << e.what() << "\n"
+        << "run 'varplan --help' for usage\n";
+    return 2;
+  }
+  if (plan_cmd->parsed()) return runPlan(plan_args, out, err);
+  if (check_cmd->parsed()) return runCheck(check_file, check_sets, out, err);
+  if (plugins_cmd->parsed()) return runPlugins(out);
+  return 2;
+}
+
+}  // namespace varplan::cli

@@ -1,0 +1,64 @@
+#include "varplan/result_json.h"
+
+#include <cmath>
+
+namespace varplan::cli {
+namespace {
+
+nlohmann::json number(double value) {
+  // JSON has no infinity: a path with nothing to collide with has no finite clearance.
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json pathJson(const Path& path) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Configuration& q : path) out.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+  return out;
+}
+
+nlohmann::json summaryJson(const PathSummary& summary) {
+  return {{"path_length", number(summary.path_length)},
+          {"min_distance", number(summary.min_distance)},
+          {"points", summary.points},
+          {"time_s", summary.time_s}};
+}
+
+}  // namespace
+
+nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
+  nlohmann::json out;
+  out["format_version"] = kFormatVersion;
+  out["status"] = toString(result.status);
+  out["problem"] = problem.file.string();
+  out["dof"] = result.dof;
+  out["angle_unit"] = problem.angle_unit == AngleUnit::Degrees ? "deg" : "rad";
+  out["plugins"] = {{"robot", result.plugins.robot},
+                    {"collision", result.plugins.collision},
+                    {"seed", result.plugins.seed},
+                    {"solver", result.plugins.solver}};
+  if (!result.message.empty()) out["message"] = result.message;
+  out["seed_status"] = result.seed_status;
+  if (result.seed) out["seed"] = summaryJson(*result.seed);
+  if (result.optimized.ran) {
+    nlohmann::json optimized = summaryJson(result.optimized.path);
+    optimized["iterations"] = result.optimized.iterations;
+    optimized["converged"] = result.optimized.converged;
+    optimized["stopped_by"] = result.optimized.stopped_by;
+    out["optimized"] = optimized;
+  } else {
+    out["optimized"] = nullptr;  // plugins.solver: none, or no seed to optimise
+  }
+  out["path"] = pathJson(result.path);
+  out["seed_path"] = pathJson(result.seed_path);
+  out["parameters"] = result.parameters;
+  return out;
+}
+
+nlohmann::json failureJson(const std::string& problem_file, PlanStatus status, const std::string& error) {
+  return {{"format_version", kFormatVersion},
+          {"status", toString(status)},
+          {"problem", problem_file},
+          {"error", error}};
+}
+
+}  // namespace varplan::cli

@@ -1,0 +1,15 @@
+#pragma once
+// The contract's result JSON of `varplan plan`.
+#include <nlohmann/json.hpp>
+
+#include "varplan/core/planner.h"
+
+namespace varplan::cli {
+
+/** \brief The result document for a finished plan. */
+nlohmann::json resultJson(const Problem& problem, const PlanResult& result);
+
+/** \brief The document for a run that failed before or outside planning. */
+nlohmann::json failureJson(const std::string& problem_file, PlanStatus status, const std::string& error);
+
+}  // namespace varplan::cli

@@ -1,0 +1,135 @@
+#include "varplan/svg_writer.h"
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
+#include "varplan/core/errors.h"
+
+namespace varplan::cli {
+namespace {
+
+constexpr int kRobotPoses = 7;  // poses drawn along the returned path, start and goal included
+constexpr double kCanvas = 800.0;
+
+using Point = Eigen::Vector2d;
+
+std::vector<Point> outline(const Body& body, const Eigen::Isometry3d& frame) {
+  std::vector<Point> local;
+  if (const auto* rect = std::get_if<Rectangle>(&body.shape)) {
+    const Point h = 0.5 * rect->size;
+    local = {{-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}};
+  } else if (const auto* polygon = std::get_if<Polygon>(&body.shape)) {
+    local = polygon->vertices;
+  }
+  std::vector<Point> out;
+  for (const Point& p : local)
+    out.push_back((frame * body.pose * Eigen::Vector3d(p.x(), p.y(), 0)).head<2>());
+  return out;
+}
+
+Point endEffector(const RobotModel& robot, const Configuration& q) {
+  const int last = robot.linkCount() - 1;
+  const std::vector<Eigen::Isometry3d> poses = robot.linkPoses(q);
+  const Body& body = robot.linkBodies(last).front();
+  double reach = 0.0;
+  if (const auto* rect = std::get_if<Rectangle>(&body.shape)) reach = 0.5 * rect->size.x();
+  return (poses[last] * body.pose * Eigen::Vector3d(reach, 0, 0)).head<2>();
+}
+
+class Canvas {
+ public:
+  Canvas(Point lo, Point hi) : lo_(lo), hi_(hi) {
+    scale_ = kCanvas / std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  }
+  std::string xy(const Point& p) const {
+    std::ostringstream out;
+    out << (p.x() - lo_.x()) * scale_ << ',' << (hi_.y() - p.y()) * scale_;  // y up
+    return out.str();
+  }
+  std::string points(const std::vector<Point>& ps) const {
+    std::string out;
+    for (const Point& p : ps) out += xy(p) + ' ';
+    return out;
+  }
+  double width() const { return (hi_.x() - lo_.x()) * scale_; }
+  double height() const { return (hi_.y() - lo_.y()) * scale_; }
+
+ private:
+  Point lo_, hi_;
+  double scale_;
+};
+
+}  // namespace
+
+std::string planSvg(const Problem& problem, const Scene& scene, const PlanResult& result) {
+  const RobotModel& robot = *scene.robot;
+  if (!robot.isPlanar()) throw InputError("--svg", "an SVG picture needs a planar robot");
+  auto internal = [&](const Path& path) {
+    std::vector<Configuration> out;
+    for (const Configuration& q : path) {
+      out.push_back(toInternal(problem, robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
+    }
+    return out;
+  };
+  const Path final_path = internal(result.path);
+  const Path seed_path = internal(result.seed_path);
+  std::vector<Point> ee_final, ee_seed;
+  for (const Configuration& q : final_path) ee_final.push_back(endEffector(robot, q));
+  for (const Configuration& q : seed_path) ee_seed.push_back(endEffector(robot, q));
+
+  Point lo = Point::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  auto grow = [&](const std::vector<Point>& ps) {
+    for (const Point& p : ps) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  };
+  std::vector<std::vector<Point>> obstacles;
+  for (const Body& body : scene.backend->world().obstacles)
+    obstacles.push_back(outline(body, Eigen::Isometry3d::Identity()));
+  for (const auto& o : obstacles) grow(o);
+  grow(ee_final);
+  grow(ee_seed);
+  const auto& bounds = scene.backend->world().bounds;
+  if (bounds) grow({bounds->min, bounds->max});
+  std::vector<std::vector<Point>> poses;
+  const Path& drawn = final_path.empty() ? seed_path : final_path;
+  for (int k = 0; k < kRobotPoses && !drawn.empty(); ++k) {
+    const std::size_t index = (drawn.size() - 1) * static_cast<std::size_t>(k) / (kRobotPoses - 1);
+    const std::vector<Eigen::Isometry3d> frames = robot.linkPoses(drawn[index]);
+    for (int link = 0; link < robot.linkCount(); ++link) {
+      for (const Body& body : robot.linkBodies(link)) poses.push_back(outline(body, frames[link]));
+    }
+  }
+  for (const auto& p : poses) grow(p);
+  const Point margin = Point::Constant(0.05 * std::max(hi.x() - lo.x(), hi.y() - lo.y()) + 1e-9);
+  Canvas canvas(lo - margin, hi + margin);
+
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << canvas.width() << "\" height=\""
+      << canvas.height() << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  if (bounds) {
+    svg << "<polygon points=\""
+        << canvas.points({bounds->min,
+                          {bounds->max.x(), bounds->min.y()},
+                          bounds->max,
+                          {bounds->min.x(), bounds->max.y()}})
+        << "\" fill=\"none\" stroke=\"black\" stroke-width=\"2\"/>\n";
+  }
+  for (const auto& o : obstacles) svg << "<polygon points=\"" << canvas.points(o) << "\" fill=\"#888\"/>\n";
+  for (const auto& p : poses) {
+    svg << "<polygon points=\"" << canvas.points(p)
+        << "\" fill=\"#4a90d9\" fill-opacity=\"0.25\" stroke=\"#1f5fa8\"/>\n";
+  }
+  svg << "<polyline points=\"" << canvas.points(ee_seed)
+      << "\" fill=\"none\" stroke=\"#d9534f\" stroke-dasharray=\"6 4\" stroke-width=\"2\"/>\n";
+  svg << "<polyline points=\"" << canvas.points(ee_final)
+      << "\" fill=\"none\" stroke=\"#1a7f37\" stroke-width=\"2.5\"/>\n";
+  svg << "<text x=\"10\" y=\"20\" font-family=\"sans-serif\" font-size=\"14\">"
+      << problem.file.filename().string()
+      << ": seed (red, dashed) and returned path (green) of the end effector</text>\n</svg>\n";
+  return svg.str();
+}
+
+}  // namespace varplan::cli
