@@ -1,1 +1,85 @@
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(test_defs
+  VARPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  VARPLAN_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems"
+  VARPLAN_TEST_BROKEN_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/broken_plugins")
+
+# Libraries that claim to be plugins but are broken, for the loader's refusal tests.
+foreach(broken broken_abi not_a_plugin throwing)
+  set(source fixtures/${broken}_plugin.cpp)
+  if(broken STREQUAL "not_a_plugin")
+    set(source fixtures/not_a_plugin.cpp)
+  endif()
+  add_library(varplan_plugin_${broken} MODULE ${source})
+  target_link_libraries(varplan_plugin_${broken} PRIVATE varplan_core)
+  set_target_properties(varplan_plugin_${broken} PROPERTIES PREFIX ""
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/broken_plugins CXX_VISIBILITY_PRESET hidden)
+endforeach()
+
+add_executable(varplan_tests
+  core/path_checker_test.cpp
+  core/path_utils_test.cpp
+  core/planar_geometry_test.cpp
+  core/plugin_registry_test.cpp
+  core/problem_loader_test.cpp
+  plugins/convex_distance_test.cpp
+  plugins/planar_chain_test.cpp
+  plugins/planar_polygon_backend_test.cpp
+  cli/bundled_problems_test.cpp
+  cli/cli_json_test.cpp)
+target_include_directories(varplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(varplan_tests PRIVATE ${test_defs})
+target_link_libraries(varplan_tests PRIVATE
+  varplan_planar_chain_model varplan_planar_polygon_backend varplan_cli GTest::gtest_main)
+add_dependencies(varplan_tests varplan_plugin_broken_abi varplan_plugin_not_a_plugin varplan_plugin_throwing
+  varplan_plugin_planar_chain varplan_plugin_planar_polygon varplan_plugin_straight_line)
+gtest_discover_tests(varplan_tests DISCOVERY_TIMEOUT 60)
+
+# The C++ API example of docs/, built and run.
+add_executable(plan_in_code ${PROJECT_SOURCE_DIR}/docs/examples/plan_in_code.cpp)
+target_link_libraries(plan_in_code PRIVATE varplan_core)
+add_test(NAME docs.plan_in_code COMMAND plan_in_code)
+
+# Bad input through the real binary: exit code 2 and a message naming file, line and cause.
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_input)
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh)
+set(bad_input_cases
+  "missing_problem_file|${bad}/no_such_file.yaml|no_such_file.yaml: cannot open file"
+  "bad_yaml|${bad}/bad_yaml.yaml|bad_yaml.yaml:5:5: invalid YAML"
+  "unknown_key|${bad}/unknown_key.yaml|unknown_key.yaml:5:1: unknown key 'strat'"
+  "wrong_joint_count|${bad}/wrong_joint_count.yaml|wrong_joint_count.yaml:4:8: start has 3 values but the robot has 2 joints"
+  "nan|${bad}/nan_start.yaml|nan_start.yaml:4:8 .element 2.: start: expected a finite number"
+  "start_in_collision|${bad}/start_in_collision.yaml|start_in_collision.yaml:4:8: start is in collision"
+  "goal_in_collision|${bad}/goal_in_collision.yaml|goal_in_collision.yaml:5:7: goal is in collision"
+  "start_outside_limits|${bad}/start_outside_limits.yaml|start_outside_limits.yaml:4:8: start is outside the joint limits"
+  "inverted_limit|${bad}/inverted_limit.yaml|inverted_limit_robot.yaml:3:17 .joint 2.: .*inverted"
+  "degenerate_polygon|${bad}/degenerate_polygon.yaml|degenerate_world.yaml:2:3 .polygon 2.: the polygon has zero area"
+  "self_intersecting_polygon|${bad}/self_intersecting_polygon.yaml|bowtie_world.yaml:2:3 .polygon 1.: the polygon is not simple"
+  "missing_robot_file|${bad}/missing_robot_file.yaml|missing_robot_file.yaml:2:8: robot: robot file not found"
+  "unknown_plugin|${bad}/unknown_plugin.yaml|unknown_plugin.yaml:7:9: unknown seed plugin 'straight_lin'. available: straight_line"
+  "unknown_plugin_key|${bad}/unknown_plugin_key.yaml|unknown_plugin_key.yaml:11:5: unknown key 'seed_planner.straight_line.pionts'"
+  "bad_angle_unit|${bad}/bad_angle_unit.yaml|bad_angle_unit.yaml:4:13: angle_unit: must be 'deg' or 'rad'"
+  "future_format|${bad}/future_format.yaml|future_format.yaml:1:17: format_version: unsupported version 2"
+  "negative_c1|${bad}/negative_c1.yaml|negative_c1.yaml:7:7: variational.c1: must be positive")
+foreach(case IN LISTS bad_input_cases)
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 file)
+  list(GET fields 2 pattern)
+  add_test(NAME bad_input.check.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> check ${file})
+  add_test(NAME bad_input.plan.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> plan ${file} --quiet)
+endforeach()
+add_test(NAME bad_input.set_argument COMMAND ${expect} 2 "--set variational.c2=oops: variational.c2: expected a number"
+  $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set variational.c2=oops)
+add_test(NAME bad_input.weights_count COMMAND ${expect} 2 "--set variational.weights=.1, 2, 3.: variational.weights has 3 entries"
+  $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set "variational.weights=[1, 2, 3]")
+
+# An out-of-tree plugin built against the installed package and loaded by name.
+add_test(NAME install.out_of_tree_plugin
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/out_of_tree_plugin_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+if(VARPLAN_SANITIZE)
+  set_tests_properties(install.out_of_tree_plugin PROPERTIES
+    ENVIRONMENT "VARPLAN_TEST_CXX_FLAGS=-fsanitize=address,undefined")
+endif()

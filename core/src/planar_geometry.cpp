@@ -72,12 +72,6 @@ std::optional<std::string> simplePolygonDefect(const std::vector<Point>& polygon
       }
     }
   }
-  const double scale = [&] {
-    double s = 0.0;
-    for (const Point& p : polygon) s = std::max(s, p.cwiseAbs().maxCoeff());
-    return std::max(s, 1.0);
-  }();
-  if (std::abs(signedArea(polygon)) <= 1e-12 * scale * scale) return "the polygon has zero area (degenerate)";
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
@@ -89,6 +83,12 @@ std::optional<std::string> simplePolygonDefect(const std::vector<Point>& polygon
       }
     }
   }
+  const double scale = [&] {
+    double s = 0.0;
+    for (const Point& p : polygon) s = std::max(s, p.cwiseAbs().maxCoeff());
+    return std::max(s, 1.0);
+  }();
+  if (std::abs(signedArea(polygon)) <= 1e-12 * scale * scale) return "the polygon has zero area (degenerate)";
   return std::nullopt;
 }
 

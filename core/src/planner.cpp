@@ -18,8 +18,11 @@ double angleScale(const Problem& problem) {
 
 std::string locate(const Problem& problem, const std::string& key) {
   if (problem.file.empty()) return key;
-  return problem.locator.where(key, YAML::Node());
+  return problem.locator.whereRemembered(key);
 }
+
+constexpr double kPlanarD0 = 0.1;     // the paper's d0, in its centimetres
+constexpr double kSpatialD0 = 0.001;  // the same 1 mm, in the metres of URDF robots
 
 std::string formatDouble(double value) {
   std::ostringstream out;
@@ -55,26 +58,24 @@ PathSummary summarise(const Problem& problem, const Scene& scene, const Path& in
 }
 
 void recordParameters(const std::string& prefix, const ParameterSet& set, PlanResult& result) {
-  for (const auto& [name, value] : set.values()) result.parameters[prefix + "." + name] = toString(value);
+  for (const auto& [name, value] : set.values()) result.parameters[prefix + "." + name] = value;
 }
 
-void recordCommonParameters(const Problem& problem, PlanResult& result) {
+void recordCommonParameters(const Problem& problem, const RobotModel& robot, PlanResult& result) {
   const VariationalOptions& v = problem.variational;
-  result.parameters["padding"] = formatDouble(problem.padding);
-  result.parameters["seed_planner.rng_seed"] = std::to_string(problem.rng_seed);
-  result.parameters["seed_planner.time_limit"] = formatDouble(problem.time_limit);
-  result.parameters["variational.formulation"] = v.formulation;
-  result.parameters["variational.potential"] = v.potential;
-  result.parameters["variational.c1"] = formatDouble(v.c1);
-  result.parameters["variational.c2"] = formatDouble(v.c2);
-  result.parameters["variational.d0"] =
-      formatDouble(v.d0.value_or(problem.plugins.robot == "urdf" ? 0.001 : 0.1));
-  result.parameters["variational.max_iterations"] = std::to_string(v.max_iterations);
-  result.parameters["variational.tolerance"] = formatDouble(v.tolerance);
-  result.parameters["variational.mesh_points"] = std::to_string(v.mesh_points);
-  std::string weights = "[";
-  for (std::size_t k = 0; k < v.weights.size(); ++k) weights += (k ? ", " : "") + formatDouble(v.weights[k]);
-  result.parameters["variational.weights"] = v.weights.empty() ? "identity" : weights + "]";
+  auto& p = result.parameters;
+  p["padding"] = problem.padding;
+  p["seed_planner.rng_seed"] = static_cast<std::int64_t>(problem.rng_seed);
+  p["seed_planner.time_limit"] = problem.time_limit;
+  p["variational.formulation"] = v.formulation;
+  p["variational.potential"] = v.potential;
+  p["variational.c1"] = v.c1;
+  p["variational.c2"] = v.c2;
+  p["variational.d0"] = v.d0.value_or(robot.isPlanar() ? kPlanarD0 : kSpatialD0);
+  p["variational.max_iterations"] = static_cast<std::int64_t>(v.max_iterations);
+  p["variational.tolerance"] = v.tolerance;
+  p["variational.mesh_points"] = static_cast<std::int64_t>(v.mesh_points);
+  p["variational.weights"] = v.weights.empty() ? std::vector<double>(static_cast<std::size_t>(robot.dof()), 1.0) : v.weights;
 }
 
 void warn(const PlanOptions& options, const std::string& message) {
@@ -163,6 +164,13 @@ std::string CheckReport::problemDescription() const {
   return {};
 }
 
+std::string CheckReport::failedKey() const {
+  for (const EndpointReport* end : {&start, &goal}) {
+    if (!end->within_limits || end->distance.distance <= 0.0) return end->name;
+  }
+  return {};
+}
+
 CheckReport checkEndpoints(const Problem& problem, const Scene& scene) {
   CheckReport report;
   auto inspect = [&](const std::vector<double>& values, const std::string& name) {
@@ -209,7 +217,6 @@ int exitCode(PlanStatus status) {
 PlanResult plan(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options) {
   PlanResult result;
   result.plugins = problem.plugins;
-  recordCommonParameters(problem, result);
 
   const ResolvedPlugins resolved = resolvePlugins(problem, registry);
   recordParameters("seed_planner." + problem.plugins.seed, resolved.seed_parameters, result);
@@ -219,6 +226,12 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
 
   Scene scene = buildScene(problem, registry);
   result.dof = scene.robot->dof();
+  if (!problem.variational.weights.empty() && static_cast<int>(problem.variational.weights.size()) != result.dof) {
+    throw InputError(locate(problem, "variational.weights"),
+                     "variational.weights has " + std::to_string(problem.variational.weights.size()) +
+                         " entries but the robot has " + std::to_string(result.dof) + " joints");
+  }
+  recordCommonParameters(problem, *scene.robot, result);
   const CheckReport check = checkEndpoints(problem, scene);
   if (!check.ok()) {
     const std::string key =

@@ -38,7 +38,9 @@ std::vector<fs::path> PluginRegistry::defaultSearchPath() {
   Dl_info info{};
   if (dladdr(reinterpret_cast<void*>(&PluginRegistry::defaultSearchPath), &info) != 0 &&
       info.dli_fname != nullptr) {
-    directories.push_back(fs::absolute(fs::path(info.dli_fname)).parent_path() / "varplan" / "plugins");
+    std::error_code error;
+    const fs::path library = fs::weakly_canonical(fs::absolute(fs::path(info.dli_fname)), error);
+    directories.push_back(library.parent_path() / "varplan" / "plugins");
   }
   return directories;
 }

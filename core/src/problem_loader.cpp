@@ -10,22 +10,33 @@ namespace {
 
 void applyOverride(YAML::Node& root, const std::string& argument) {
   auto [path, value] = parseOverride(argument);
-  YAML::Node current = root;
-  std::size_t begin = 0;
-  while (true) {
+  std::vector<std::string> keys;
+  for (std::size_t begin = 0;;) {
     const std::size_t dot = path.find('.', begin);
-    const std::string key = path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
-    if (!current.IsMap() && !current.IsNull()) {
-      throw InputError("--set " + argument, "'" + path.substr(0, begin ? begin - 1 : 0) +
-                                                "' is not a map, so it has no key '" + key + "'");
+    keys.push_back(path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin));
+    if (dot == std::string::npos) break;
+    begin = dot + 1;
+  }
+  // Walk down the maps that exist; below the first missing key build the rest anew.
+  YAML::Node current = root;
+  std::string walked;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (!current.IsMap()) {
+      throw InputError("--set " + argument, "'" + walked + "' is not a map, so it has no key '" + keys[k] + "'");
     }
-    if (dot == std::string::npos) {
-      current[key] = value;
+    if (k + 1 == keys.size() || !current[keys[k]]) {
+      YAML::Node subtree = value;
+      for (std::size_t inner = keys.size() - 1; inner > k; --inner) {
+        YAML::Node parent(YAML::NodeType::Map);
+        parent[keys[inner]] = subtree;
+        subtree.reset(parent);
+      }
+      current[keys[k]] = subtree;
       return;
     }
-    YAML::Node next = current[key];
+    YAML::Node next = current[keys[k]];
     current.reset(next);
-    begin = dot + 1;
+    walked += (walked.empty() ? "" : ".") + keys[k];
   }
 }
 
@@ -207,6 +218,13 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   problem.padding = doc.number("padding", 0.0);
   if (problem.padding < 0.0) doc.fail("padding", "must be >= 0");
 
+  for (const char* key : {"robot", "world", "start", "goal"}) problem.locator.remember(key, doc.node(key));
+  if (doc.has("plugins")) {
+    const detail::Fields plugins = doc.map("plugins");
+    for (const char* key : {"robot", "collision", "seed", "solver"}) {
+      problem.locator.remember(plugins.path(key), plugins.has(key) ? plugins.node(key) : doc.node("plugins"));
+    }
+  }
   readPlugins(doc, problem);
   if (problem.plugins.robot.empty()) problem.plugins.robot = defaultRobotPlugin(problem.robot.file);
   if (problem.plugins.collision.empty()) {
@@ -215,6 +233,9 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   readSeedPlanner(doc, problem);
   readBvpSolver(doc, problem);
   readVariational(doc, problem.variational);
+  if (doc.has("variational") && doc.map("variational").has("weights")) {
+    problem.locator.remember("variational.weights", doc.map("variational").node("weights"));
+  }
   readMultiStart(doc, problem.multi_start);
   return problem;
 }

@@ -24,4 +24,13 @@ std::string SourceLocator::where(const std::string& dotted_path, const YAML::Nod
   return file_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
+void SourceLocator::remember(const std::string& dotted_path, const YAML::Node& node) {
+  remembered_[dotted_path] = where(dotted_path, node);
+}
+
+std::string SourceLocator::whereRemembered(const std::string& dotted_path) const {
+  auto it = remembered_.find(dotted_path);
+  return it == remembered_.end() ? file_ : it->second;
+}
+
 }  // namespace varplan

@@ -25,7 +25,7 @@ void loadPlanarWorld(const detail::Fields& doc, World& world) {
         polygon.vertices.emplace_back(xy[0], xy[1]);
       }
       if (auto defect = planar::simplePolygonDefect(polygon.vertices)) {
-        throw InputError(where, "polygon " + std::to_string(i + 1) + ": " + *defect);
+        throw InputError(where, *defect);
       }
       world.obstacles.push_back({"polygon" + std::to_string(i + 1), polygon, Eigen::Isometry3d::Identity()});
     }

@@ -110,7 +110,8 @@ int runCheck(const std::string& file, const std::vector<std::string>& sets, std:
     printEndpoint(report.start, *scene.robot, out);
     printEndpoint(report.goal, *scene.robot, out);
     if (!report.ok()) {
-      err << "varplan: error: " << file << ": " << report.problemDescription() << '\n';
+      err << "varplan: error: " << problem.locator.whereRemembered(report.failedKey()) << ": "
+          << report.problemDescription() << '\n';
       return 2;
     }
     out << "ok\n";

@@ -23,6 +23,10 @@ nlohmann::json summaryJson(const PathSummary& summary) {
           {"time_s", summary.time_s}};
 }
 
+nlohmann::json parameterJson(const ParameterValue& value) {
+  return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
+}
+
 }  // namespace
 
 nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
@@ -50,7 +54,9 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
   }
   out["path"] = pathJson(result.path);
   out["seed_path"] = pathJson(result.seed_path);
-  out["parameters"] = result.parameters;
+  nlohmann::json parameters = nlohmann::json::object();
+  for (const auto& [name, value] : result.parameters) parameters[name] = parameterJson(value);
+  out["parameters"] = parameters;
   return out;
 }
 

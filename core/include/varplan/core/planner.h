@@ -57,6 +57,7 @@ struct CheckReport {
   EndpointReport goal;
   bool ok() const;
   std::string problemDescription() const;  ///< empty when ok()
+  std::string failedKey() const;           ///< "start" or "goal" (the first that fails), empty when ok()
 };
 /** \brief Builds the scene and checks that start and goal are within limits and free. */
 CheckReport checkEndpoints(const Problem& problem, const Scene& scene);
@@ -93,7 +94,7 @@ struct PlanResult {
   OptimizationSummary optimized;
   Path seed_path;                                 ///< problem units; first/last exactly start/goal
   Path path;                                      ///< the returned path, problem units
-  std::map<std::string, std::string> parameters;  ///< every effective parameter, as text
+  std::map<std::string, ParameterValue> parameters;  ///< every effective parameter
 };
 
 struct PlanOptions {

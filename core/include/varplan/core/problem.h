@@ -56,10 +56,15 @@ class SourceLocator {
   /** \brief Location of the node at dotted_path (an override if it or a parent was set). */
   std::string where(const std::string& dotted_path, const YAML::Node& node) const;
   const std::string& file() const { return file_; }
+  /** \brief Remembers where a key was read, for errors raised after loading. */
+  void remember(const std::string& dotted_path, const YAML::Node& node);
+  /** \brief Where a remembered key was read (the file alone if it was not). */
+  std::string whereRemembered(const std::string& dotted_path) const;
 
  private:
   std::string file_;
   std::map<std::string, std::string> overrides_;
+  std::map<std::string, std::string> remembered_;
 };
 
 /** \brief Everything a problem file says, loaded and checked, with defaults applied. */

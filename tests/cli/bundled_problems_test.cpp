@@ -1,0 +1,58 @@
+// Every bundled planar problem plans to `success`, and the returned path passes an
+// independent dense check: exact end points, joint limits, no collision anywhere.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <numbers>
+
+#include "planar_chain_model.h"
+#include "support/independent_check.h"
+#include "varplan/core/planner.h"
+
+namespace varplan::test {
+namespace {
+
+std::vector<std::string> bundledProblems() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(VARPLAN_PROBLEMS_DIR "/planar")) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+class BundledProblem : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BundledProblem, PlansACertifiedPathThatAnIndependentCheckAccepts) {
+  PluginRegistry registry;
+  registry.loadFrom(PluginRegistry::defaultSearchPath());
+  const Problem problem = loadProblem(GetParam());
+  const PlanResult result = plan(problem, registry);
+  ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
+  ASSERT_GE(result.path.size(), 2u);
+  // Exactly the values of the file, bit for bit.
+  for (std::size_t j = 0; j < problem.start.size(); ++j) {
+    EXPECT_EQ(result.path.front()[static_cast<Eigen::Index>(j)], problem.start[j]);
+    EXPECT_EQ(result.path.back()[static_cast<Eigen::Index>(j)], problem.goal[j]);
+  }
+  auto robot = planar_chain::loadPlanarChain(problem.robot);
+  const auto& chain = dynamic_cast<const planar_chain::PlanarChainModel&>(*robot);
+  Path internal;
+  for (const Configuration& q : result.path) {
+    internal.push_back(toInternal(problem, *robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
+    EXPECT_TRUE(robot->withinLimits(internal.back()));
+  }
+  constexpr double kDenseStep = 0.05 * std::numbers::pi / 180.0;  // 0.05 degree per joint between samples
+  EXPECT_FALSE(pathCollidesIndependently(chain.spec(), problem.world, internal, kDenseStep));
+  EXPECT_GT(result.seed->min_distance, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Planar, BundledProblem, ::testing::ValuesIn(bundledProblems()),
+                         [](const auto& info) {
+                           std::string name = std::filesystem::path(info.param).stem().string();
+                           std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace varplan::test

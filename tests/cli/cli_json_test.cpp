@@ -1,0 +1,102 @@
+// The CLI end to end, in process: the contract's result JSON and exit codes.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "varplan/commands.h"
+
+namespace varplan::cli {
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+CliRun runCli(std::vector<std::string> args) {
+  args.insert(args.begin(), "varplan");
+  std::vector<char*> argv;
+  for (std::string& arg : args) argv.push_back(arg.data());
+  std::ostringstream out, err;
+  const int code = run(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+const std::string kExample = VARPLAN_PROBLEMS_DIR "/planar/six_link_open_field.yaml";
+
+TEST(CliJson, PlanWritesTheContractFields) {
+  const CliRun run_result = runCli({"plan", kExample, "--quiet"});
+  ASSERT_EQ(run_result.code, 0) << run_result.err;
+  const auto json = nlohmann::json::parse(run_result.out);
+  EXPECT_EQ(json["format_version"], 1);
+  EXPECT_EQ(json["status"], "success");
+  EXPECT_EQ(json["dof"], 6);
+  EXPECT_EQ(json["angle_unit"], "deg");
+  EXPECT_EQ(json["plugins"]["robot"], "planar_chain");
+  EXPECT_EQ(json["plugins"]["solver"], "none");
+  EXPECT_GT(json["seed"]["min_distance"].get<double>(), 0.0);
+  EXPECT_GT(json["seed"]["path_length"].get<double>(), 0.0);
+  EXPECT_TRUE(json["optimized"].is_null());  // no optimiser ran, and the JSON does not pretend
+  EXPECT_EQ(json["path"].front(), (std::vector<double>{-20, 10, 10, 10, 10, 10}));
+  EXPECT_EQ(json["path"].back(), (std::vector<double>{120, -20, -20, -20, -10, 0}));
+  EXPECT_EQ(json["parameters"]["variational.c1"], 1e30);
+}
+
+TEST(CliJson, SameResultInRadians) {
+  // The problem in radians gives the same path length in radians.
+  const auto deg = nlohmann::json::parse(runCli({"plan", kExample, "--quiet"}).out);
+  const double pi = 3.14159265358979323846;
+  const CliRun rad = runCli({"plan", kExample, "--quiet", "--set", "angle_unit=rad", "--set",
+                          "start=[" + std::to_string(-20 * pi / 180) + "," + std::to_string(10 * pi / 180) + "," +
+                              std::to_string(10 * pi / 180) + "," + std::to_string(10 * pi / 180) + "," +
+                              std::to_string(10 * pi / 180) + "," + std::to_string(10 * pi / 180) + "]",
+                          "--set",
+                          "goal=[" + std::to_string(120 * pi / 180) + "," + std::to_string(-20 * pi / 180) + "," +
+                              std::to_string(-20 * pi / 180) + "," + std::to_string(-20 * pi / 180) + "," +
+                              std::to_string(-10 * pi / 180) + ",0]"});
+  ASSERT_EQ(rad.code, 0) << rad.err;
+  const auto json = nlohmann::json::parse(rad.out);
+  EXPECT_NEAR(json["seed"]["path_length"].get<double>() * 180 / pi, deg["seed"]["path_length"].get<double>(), 1e-3);
+}
+
+TEST(CliJson, MaxStepDensifiesThePath) {
+  const auto json = nlohmann::json::parse(runCli({"plan", kExample, "--quiet", "--max-step", "1"}).out);
+  const auto& path = json["path"];
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    for (std::size_t j = 0; j < 6; ++j) {
+      EXPECT_LE(std::abs(path[k][j].get<double>() - path[k - 1][j].get<double>()), 1.0 + 1e-9);
+    }
+  }
+}
+
+TEST(CliJson, InvalidInputIsExitTwoWithTheErrorInTheJson) {
+  const CliRun run_result = runCli({"plan", VARPLAN_TEST_DATA_DIR "/bad_input/unknown_key.yaml"});
+  EXPECT_EQ(run_result.code, 2);
+  const auto json = nlohmann::json::parse(run_result.out);
+  EXPECT_EQ(json["status"], "invalid_input");
+  EXPECT_NE(json["error"].get<std::string>().find("unknown_key.yaml:5:1"), std::string::npos);
+}
+
+TEST(CliJson, NoSeedIsExitOne) {
+  // The straight segment through the obstacle: the straight-line planner has no path.
+  const CliRun run_result = runCli({"plan", VARPLAN_TEST_DATA_DIR "/good/free_move.yaml", "--quiet", "--set", "goal=[90, 0]"});
+  EXPECT_EQ(run_result.code, 1);
+  EXPECT_EQ(nlohmann::json::parse(run_result.out)["status"], "no_seed");
+}
+
+TEST(CliJson, UnknownSubcommandOrOptionIsExitTwo) {
+  EXPECT_EQ(runCli({"frobnicate"}).code, 2);
+  EXPECT_EQ(runCli({"plan", kExample, "--no-such-option"}).code, 2);
+}
+
+TEST(CliJson, PluginsListsEachPluginWithItsFile) {
+  const CliRun run_result = runCli({"plugins"});
+  EXPECT_EQ(run_result.code, 0);
+  EXPECT_NE(run_result.out.find("varplan_plugin_planar_polygon.so"), std::string::npos);
+  EXPECT_NE(run_result.out.find("straight_line"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace varplan::cli

@@ -1,0 +1,94 @@
+// The certified continuous check: collisions between free samples are found, and the
+// certified least distance brackets a dense sampling of the true one.
+#include "varplan/core/path_checker.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "support/independent_check.h"
+#include "support/planar_fixtures.h"
+
+namespace varplan::test {
+namespace {
+
+class PathCheckerTest : public ::testing::Test {
+ protected:
+  PathCheckerTest() : chain_(makeChain({10, 8})) {
+    // A thin post on the 45-degree line, 14 from the base: between the stretched arm
+    // pointing right and pointing up; with the elbow folded the arm reaches only 11.7.
+    world_.obstacles.push_back(polygonBody({{9.9, 9.9}, {10.1, 9.9}, {10.1, 10.1}, {9.9, 10.1}}));
+    backend_ = std::make_unique<planar_polygon::PlanarPolygonBackend>(*chain_, world_, CollisionOptions{});
+    checker_ = std::make_unique<PathChecker>(*chain_, *backend_);
+  }
+  std::unique_ptr<planar_chain::PlanarChainModel> chain_;
+  World world_;
+  std::unique_ptr<planar_polygon::PlanarPolygonBackend> backend_;
+  std::unique_ptr<PathChecker> checker_;
+};
+
+TEST_F(PathCheckerTest, FindsACollisionBetweenFreeEnds) {
+  const Eigen::Vector2d a(0, 0), b(deg(90), 0);
+  ASSERT_TRUE(checker_->isValid(a));
+  ASSERT_TRUE(checker_->isValid(b));
+  EXPECT_FALSE(checker_->segmentFree(a, b));
+  EXPECT_TRUE(checker_->segmentDistance(a, b).collides());
+  EXPECT_TRUE(pathCollidesIndependently(chain_->spec(), world_, {a, b}, 1e-3));
+}
+
+TEST_F(PathCheckerTest, CertifiesAFreeSegmentAndBracketsItsMinimum) {
+  // Folded elbow: the arm sweeps under the post without touching it.
+  const Eigen::Vector2d a(0, deg(100)), b(deg(90), deg(100));
+  ASSERT_FALSE(pathCollidesIndependently(chain_->spec(), world_, {a, b}, 1e-4));
+  EXPECT_TRUE(checker_->segmentFree(a, b));
+  const ContinuousDistance certified = checker_->segmentDistance(a, b);
+  double sampled = std::numeric_limits<double>::infinity();
+  for (int s = 0; s <= 20000; ++s) sampled = std::min(sampled, checker_->distance(a + (s / 20000.0) * (b - a)));
+  EXPECT_LE(certified.lower_bound, sampled);
+  const double tolerance = std::max(PathChecker::kAbsTolerance, PathChecker::kRelTolerance * sampled);
+  EXPECT_GE(certified.lower_bound, sampled - tolerance);
+  EXPECT_GT(certified.lower_bound, 0.0);
+}
+
+TEST_F(PathCheckerTest, AgreesWithTheIndependentCheckOnRandomSegments) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1);
+  int free = 0, blocked = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const Eigen::Vector2d a(angle(rng), angle(rng)), b(angle(rng), angle(rng));
+    if (!checker_->isValid(a) || !checker_->isValid(b)) continue;
+    const bool certified_free = checker_->segmentFree(a, b);
+    const bool sampled_collides = pathCollidesIndependently(chain_->spec(), world_, {a, b}, 2e-4);
+    // Certified free must never be contradicted; a refused segment may graze (distance < 1e-4).
+    if (certified_free) {
+      EXPECT_FALSE(sampled_collides) << a.transpose() << " -> " << b.transpose();
+    }
+    if (sampled_collides) {
+      EXPECT_FALSE(certified_free);
+    }
+    (certified_free ? free : blocked)++;
+  }
+  EXPECT_GT(free, 10);
+  EXPECT_GT(blocked, 10);
+}
+
+TEST_F(PathCheckerTest, PathDistanceIsTheLeastOverSegments) {
+  const Path path{Eigen::Vector2d(0, deg(100)), Eigen::Vector2d(deg(45), deg(100)), Eigen::Vector2d(deg(90), deg(100))};
+  const ContinuousDistance whole = checker_->pathDistance(path);
+  const double first = checker_->segmentDistance(path[0], path[1]).lower_bound;
+  const double second = checker_->segmentDistance(path[1], path[2]).lower_bound;
+  EXPECT_DOUBLE_EQ(whole.lower_bound, std::min(first, second));
+  EXPECT_TRUE(checker_->pathFree(path));
+}
+
+TEST(PathCheckerLimits, OutsideTheLimitsIsInvalid) {
+  auto chain = makeChain({5, 5}, 2.0, {{-1, 1}, {-1, 1}});
+  planar_polygon::PlanarPolygonBackend backend(*chain, World{}, {});
+  PathChecker checker(*chain, backend);
+  EXPECT_TRUE(checker.isValid(Eigen::Vector2d(0.5, 0.5)));
+  EXPECT_FALSE(checker.isValid(Eigen::Vector2d(1.5, 0.5)));
+  EXPECT_FALSE(checker.pathFree({Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1.2)}));
+}
+
+}  // namespace
+}  // namespace varplan::test

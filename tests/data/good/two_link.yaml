@@ -1,0 +1,5 @@
+planar_chain:
+  base: [0, 0]
+  link_lengths: [5, 5]
+  link_width: 2
+  joint_limits: [[-180, 180], [-170, 170]]
