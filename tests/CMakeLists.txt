@@ -83,3 +83,11 @@ if(VARPLAN_SANITIZE)
   set_tests_properties(install.out_of_tree_plugin PROPERTIES
     ENVIRONMENT "VARPLAN_TEST_CXX_FLAGS=-fsanitize=address,undefined")
 endif()
+
+if(VARPLAN_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(planar_distance_benchmark benchmarks/planar_distance_benchmark.cpp)
+  target_include_directories(planar_distance_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(planar_distance_benchmark PRIVATE
+    varplan_planar_chain_model varplan_planar_polygon_backend benchmark::benchmark)
+endif()

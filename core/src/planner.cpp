@@ -75,7 +75,8 @@ void recordCommonParameters(const Problem& problem, const RobotModel& robot, Pla
   p["variational.max_iterations"] = static_cast<std::int64_t>(v.max_iterations);
   p["variational.tolerance"] = v.tolerance;
   p["variational.mesh_points"] = static_cast<std::int64_t>(v.mesh_points);
-  p["variational.weights"] = v.weights.empty() ? std::vector<double>(static_cast<std::size_t>(robot.dof()), 1.0) : v.weights;
+  p["variational.weights"] =
+      v.weights.empty() ? std::vector<double>(static_cast<std::size_t>(robot.dof()), 1.0) : v.weights;
 }
 
 void warn(const PlanOptions& options, const std::string& message) {
@@ -226,7 +227,8 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
 
   Scene scene = buildScene(problem, registry);
   result.dof = scene.robot->dof();
-  if (!problem.variational.weights.empty() && static_cast<int>(problem.variational.weights.size()) != result.dof) {
+  if (!problem.variational.weights.empty() &&
+      static_cast<int>(problem.variational.weights.size()) != result.dof) {
     throw InputError(locate(problem, "variational.weights"),
                      "variational.weights has " + std::to_string(problem.variational.weights.size()) +
                          " entries but the robot has " + std::to_string(result.dof) + " joints");

@@ -22,7 +22,8 @@ void applyOverride(YAML::Node& root, const std::string& argument) {
   std::string walked;
   for (std::size_t k = 0; k < keys.size(); ++k) {
     if (!current.IsMap()) {
-      throw InputError("--set " + argument, "'" + walked + "' is not a map, so it has no key '" + keys[k] + "'");
+      throw InputError("--set " + argument,
+                       "'" + walked + "' is not a map, so it has no key '" + keys[k] + "'");
     }
     if (k + 1 == keys.size() || !current[keys[k]]) {
       YAML::Node subtree = value;

@@ -93,8 +93,8 @@ void PlanarPolygonBackend::pose(const std::vector<Eigen::Isometry3d>& link_poses
   }
 }
 
-DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>& link_poses,
-                                           double stop_at) const {
+DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
+                                           double ignore_above) const {
   thread_local Scratch scratch;
   pose(link_poses, scratch);
   const double pad = options().padding;
@@ -110,6 +110,10 @@ DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>&
     best.point_b = Eigen::Vector3d(d.point_b.x(), d.point_b.y(), 0.0);
     best.normal = Eigen::Vector3d(d.normal.x(), d.normal.y(), 0.0);
   };
+  // A pair whose box gap already exceeds what can matter is skipped unseen.
+  auto skip = [&best, ignore_above](double lower_bound) {
+    return lower_bound >= std::min(best.distance, ignore_above);
+  };
   auto span = [&](const PosedPiece& p) {
     return std::span<const Point>(scratch.vertices).subspan(p.first, p.count);
   };
@@ -121,14 +125,14 @@ DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>&
       // Lower bound from the box: the nearest wall is no closer to the piece than to its box.
       const double box_gap = std::min({piece.lo.x() - bounds->min.x(), bounds->max.x() - piece.hi.x(),
                                        piece.lo.y() - bounds->min.y(), bounds->max.y() - piece.hi.y()});
-      if (box_gap - pad < best.distance) {
+      if (!skip(box_gap - pad)) {
         consider(distanceToBoundsExterior(span(piece), bounds->min, bounds->max), pad, owner,
                  {BodyRef::Kind::Bounds, -1, 0});
       }
     }
     for (std::size_t o = 0; o < obstacle_pieces_.size(); ++o) {
       const auto& [lo, hi] = obstacle_boxes_[o];
-      if (boxGap(piece.lo, piece.hi, lo, hi) - pad >= best.distance) continue;
+      if (skip(boxGap(piece.lo, piece.hi, lo, hi) - pad)) continue;
       consider(convexDistance(span(piece), obstacle_pieces_[o].vertices), pad, owner,
                obstacle_pieces_[o].owner);
       if (best.distance <= stop_at) return best;
@@ -140,7 +144,7 @@ DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>&
       for (int pb : pieces_of_link_[static_cast<std::size_t>(link_b)]) {
         const PosedPiece& a = scratch.pieces[static_cast<std::size_t>(pa)];
         const PosedPiece& b = scratch.pieces[static_cast<std::size_t>(pb)];
-        if (boxGap(a.lo, a.hi, b.lo, b.hi) - 2.0 * pad >= best.distance) continue;
+        if (skip(boxGap(a.lo, a.hi, b.lo, b.hi) - 2.0 * pad)) continue;
         consider(convexDistance(span(a), span(b)), 2.0 * pad,
                  robot_pieces_[static_cast<std::size_t>(pa)].owner,
                  robot_pieces_[static_cast<std::size_t>(pb)].owner);
@@ -152,11 +156,13 @@ DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>&
 }
 
 DistanceResult PlanarPolygonBackend::doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const {
-  return query(link_poses, -std::numeric_limits<double>::infinity());
+  const double infinity = std::numeric_limits<double>::infinity();
+  return query(link_poses, -infinity, infinity);
 }
 
 bool PlanarPolygonBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const {
-  return query(link_poses, 0.0).distance <= 0.0;
+  // Only pairs that may touch matter: a box gap above zero cannot hide a collision.
+  return query(link_poses, 0.0, std::nextafter(0.0, 1.0)).distance <= 0.0;
 }
 
 }  // namespace varplan::planar_polygon

@@ -40,8 +40,10 @@ class PlanarPolygonBackend final : public CollisionBackend {
   struct Scratch;
 
   void pose(const std::vector<Eigen::Isometry3d>& link_poses, Scratch& scratch) const;
-  /** Least distance; stops as soon as a pair is at or below `stop_at`. */
-  DistanceResult query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at) const;
+  /** Least distance; stops as soon as a pair is at or below `stop_at`, and skips pairs
+   *  whose bounding boxes are at least `ignore_above` apart. */
+  DistanceResult query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
+                       double ignore_above) const;
 
   std::vector<Piece> robot_pieces_;
   std::vector<Piece> obstacle_pieces_;

@@ -39,7 +39,8 @@ TEST_P(BundledProblem, PlansACertifiedPathThatAnIndependentCheckAccepts) {
   const auto& chain = dynamic_cast<const planar_chain::PlanarChainModel&>(*robot);
   Path internal;
   for (const Configuration& q : result.path) {
-    internal.push_back(toInternal(problem, *robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
+    internal.push_back(
+        toInternal(problem, *robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
     EXPECT_TRUE(robot->withinLimits(internal.back()));
   }
   constexpr double kDenseStep = 0.05 * std::numbers::pi / 180.0;  // 0.05 degree per joint between samples
@@ -50,7 +51,8 @@ TEST_P(BundledProblem, PlansACertifiedPathThatAnIndependentCheckAccepts) {
 INSTANTIATE_TEST_SUITE_P(Planar, BundledProblem, ::testing::ValuesIn(bundledProblems()),
                          [](const auto& info) {
                            std::string name = std::filesystem::path(info.param).stem().string();
-                           std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+                           std::replace_if(
+                               name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
                            return name;
                          });
 

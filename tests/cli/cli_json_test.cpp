@@ -48,17 +48,19 @@ TEST(CliJson, SameResultInRadians) {
   // The problem in radians gives the same path length in radians.
   const auto deg = nlohmann::json::parse(runCli({"plan", kExample, "--quiet"}).out);
   const double pi = 3.14159265358979323846;
-  const CliRun rad = runCli({"plan", kExample, "--quiet", "--set", "angle_unit=rad", "--set",
-                          "start=[" + std::to_string(-20 * pi / 180) + "," + std::to_string(10 * pi / 180) + "," +
-                              std::to_string(10 * pi / 180) + "," + std::to_string(10 * pi / 180) + "," +
-                              std::to_string(10 * pi / 180) + "," + std::to_string(10 * pi / 180) + "]",
-                          "--set",
-                          "goal=[" + std::to_string(120 * pi / 180) + "," + std::to_string(-20 * pi / 180) + "," +
-                              std::to_string(-20 * pi / 180) + "," + std::to_string(-20 * pi / 180) + "," +
-                              std::to_string(-10 * pi / 180) + ",0]"});
+  const CliRun rad =
+      runCli({"plan", kExample, "--quiet", "--set", "angle_unit=rad", "--set",
+              "start=[" + std::to_string(-20 * pi / 180) + "," + std::to_string(10 * pi / 180) + "," +
+                  std::to_string(10 * pi / 180) + "," + std::to_string(10 * pi / 180) + "," +
+                  std::to_string(10 * pi / 180) + "," + std::to_string(10 * pi / 180) + "]",
+              "--set",
+              "goal=[" + std::to_string(120 * pi / 180) + "," + std::to_string(-20 * pi / 180) + "," +
+                  std::to_string(-20 * pi / 180) + "," + std::to_string(-20 * pi / 180) + "," +
+                  std::to_string(-10 * pi / 180) + ",0]"});
   ASSERT_EQ(rad.code, 0) << rad.err;
   const auto json = nlohmann::json::parse(rad.out);
-  EXPECT_NEAR(json["seed"]["path_length"].get<double>() * 180 / pi, deg["seed"]["path_length"].get<double>(), 1e-3);
+  EXPECT_NEAR(json["seed"]["path_length"].get<double>() * 180 / pi, deg["seed"]["path_length"].get<double>(),
+              1e-3);
 }
 
 TEST(CliJson, MaxStepDensifiesThePath) {
@@ -81,7 +83,8 @@ TEST(CliJson, InvalidInputIsExitTwoWithTheErrorInTheJson) {
 
 TEST(CliJson, NoSeedIsExitOne) {
   // The straight segment through the obstacle: the straight-line planner has no path.
-  const CliRun run_result = runCli({"plan", VARPLAN_TEST_DATA_DIR "/good/free_move.yaml", "--quiet", "--set", "goal=[90, 0]"});
+  const CliRun run_result =
+      runCli({"plan", VARPLAN_TEST_DATA_DIR "/good/free_move.yaml", "--quiet", "--set", "goal=[90, 0]"});
   EXPECT_EQ(run_result.code, 1);
   EXPECT_EQ(nlohmann::json::parse(run_result.out)["status"], "no_seed");
 }

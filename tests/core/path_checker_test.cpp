@@ -43,7 +43,8 @@ TEST_F(PathCheckerTest, CertifiesAFreeSegmentAndBracketsItsMinimum) {
   EXPECT_TRUE(checker_->segmentFree(a, b));
   const ContinuousDistance certified = checker_->segmentDistance(a, b);
   double sampled = std::numeric_limits<double>::infinity();
-  for (int s = 0; s <= 20000; ++s) sampled = std::min(sampled, checker_->distance(a + (s / 20000.0) * (b - a)));
+  for (int s = 0; s <= 20000; ++s)
+    sampled = std::min(sampled, checker_->distance(a + (s / 20000.0) * (b - a)));
   EXPECT_LE(certified.lower_bound, sampled);
   const double tolerance = std::max(PathChecker::kAbsTolerance, PathChecker::kRelTolerance * sampled);
   EXPECT_GE(certified.lower_bound, sampled - tolerance);
@@ -73,7 +74,8 @@ TEST_F(PathCheckerTest, AgreesWithTheIndependentCheckOnRandomSegments) {
 }
 
 TEST_F(PathCheckerTest, PathDistanceIsTheLeastOverSegments) {
-  const Path path{Eigen::Vector2d(0, deg(100)), Eigen::Vector2d(deg(45), deg(100)), Eigen::Vector2d(deg(90), deg(100))};
+  const Path path{Eigen::Vector2d(0, deg(100)), Eigen::Vector2d(deg(45), deg(100)),
+                  Eigen::Vector2d(deg(90), deg(100))};
   const ContinuousDistance whole = checker_->pathDistance(path);
   const double first = checker_->segmentDistance(path[0], path[1]).lower_bound;
   const double second = checker_->segmentDistance(path[1], path[2]).lower_bound;

@@ -5,9 +5,13 @@
 namespace varplan {
 namespace {
 
-Path threePoint() { return {Eigen::Vector2d(0, 0), Eigen::Vector2d(3, 4), Eigen::Vector2d(3, 5)}; }
+Path threePoint() {
+  return {Eigen::Vector2d(0, 0), Eigen::Vector2d(3, 4), Eigen::Vector2d(3, 5)};
+}
 
-TEST(PathUtils, LengthIsSumOfSegmentNorms) { EXPECT_DOUBLE_EQ(pathLength(threePoint()), 6.0); }
+TEST(PathUtils, LengthIsSumOfSegmentNorms) {
+  EXPECT_DOUBLE_EQ(pathLength(threePoint()), 6.0);
+}
 
 TEST(PathUtils, UniformParameters) {
   const Eigen::VectorXd u = uniformParameters(5);

@@ -34,7 +34,8 @@ TEST(PlanarGeometry, DefectsAreNamed) {
   EXPECT_FALSE(simplePolygonDefect(kUShape).has_value());
   EXPECT_NE(simplePolygonDefect({{0, 0}, {1, 1}})->find("at least 3"), std::string::npos);
   EXPECT_NE(simplePolygonDefect({{0, 0}, {1, 1}, {2, 2}})->find("zero area"), std::string::npos);
-  EXPECT_NE(simplePolygonDefect({{0, 0}, {2, 2}, {2, 0}, {0, 2}})->find("not simple"), std::string::npos);  // bow tie
+  EXPECT_NE(simplePolygonDefect({{0, 0}, {2, 2}, {2, 0}, {0, 2}})->find("not simple"),
+            std::string::npos);  // bow tie
   EXPECT_NE(simplePolygonDefect({{0, 0}, {1, 0}, {1, 0}, {0, 1}})->find("coincide"), std::string::npos);
 }
 

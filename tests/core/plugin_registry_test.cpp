@@ -54,7 +54,8 @@ TEST(PluginRegistry, RefusesBrokenLibrariesWithAReason) {
   registry.loadFrom({VARPLAN_TEST_BROKEN_PLUGIN_DIR});
   EXPECT_TRUE(registry.plugins().empty());
   std::map<std::string, std::string> reasons;
-  for (const BrokenPlugin& broken : registry.brokenPlugins()) reasons[broken.library.filename().string()] = broken.reason;
+  for (const BrokenPlugin& broken : registry.brokenPlugins())
+    reasons[broken.library.filename().string()] = broken.reason;
   ASSERT_EQ(reasons.size(), 3u);
   EXPECT_NE(reasons["varplan_plugin_broken_abi.so"].find("ABI version 999"), std::string::npos);
   EXPECT_NE(reasons["varplan_plugin_not_a_plugin.so"].find("not a varplan plugin"), std::string::npos);

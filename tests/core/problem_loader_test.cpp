@@ -22,7 +22,7 @@ std::string errorOf(const std::string& file, const std::vector<std::string>& set
 
 TEST(ProblemLoader, ReadsTheFileAndAppliesDefaults) {
   const Problem problem = loadProblem(kGood);
-  EXPECT_EQ(problem.plugins.robot, "planar_chain");       // from the .yaml robot file
+  EXPECT_EQ(problem.plugins.robot, "planar_chain");        // from the .yaml robot file
   EXPECT_EQ(problem.plugins.collision, "planar_polygon");  // the planar default
   EXPECT_EQ(problem.plugins.seed, "straight_line");
   EXPECT_EQ(problem.angle_unit, AngleUnit::Degrees);
@@ -43,7 +43,8 @@ TEST(ProblemLoader, OverridesReachAnyDepth) {
 }
 
 TEST(ProblemLoader, ErrorsNameTheOverride) {
-  EXPECT_EQ(errorOf(kGood, {"variational.c2=-1"}), "--set variational.c2=-1: variational.c2: must be positive");
+  EXPECT_EQ(errorOf(kGood, {"variational.c2=-1"}),
+            "--set variational.c2=-1: variational.c2: must be positive");
   EXPECT_EQ(errorOf(kGood, {"variational.colour=1"}).rfind("--set variational.colour=1: unknown key", 0), 0u);
   EXPECT_EQ(errorOf(kGood, {"start.x=1"}).rfind("--set start.x=1: 'start' is not a map", 0), 0u);
   EXPECT_EQ(errorOf(kGood, {"novalue"}), "--set novalue: expected section.key=value");
@@ -51,7 +52,8 @@ TEST(ProblemLoader, ErrorsNameTheOverride) {
 }
 
 TEST(ProblemLoader, ErrorsNameFileLineAndKey) {
-  EXPECT_NE(errorOf(VARPLAN_TEST_DATA_DIR "/bad_input/unknown_key.yaml").find("unknown_key.yaml:5:1: unknown key 'strat'"),
+  EXPECT_NE(errorOf(VARPLAN_TEST_DATA_DIR "/bad_input/unknown_key.yaml")
+                .find("unknown_key.yaml:5:1: unknown key 'strat'"),
             std::string::npos);
   const std::string missing = errorOf(VARPLAN_TEST_DATA_DIR "/no_such_problem.yaml");
   EXPECT_NE(missing.find("no_such_problem.yaml: cannot open file"), std::string::npos);
@@ -65,8 +67,9 @@ TEST(ProblemLoader, PluginSectionKeysAreCheckedAgainstThePlugin) {
     resolvePlugins(problem, registry);
     FAIL() << "no error";
   } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("unknown_plugin_key.yaml:11:5: unknown key "
-                                             "'seed_planner.straight_line.pionts' (straight_line takes: points)"),
+    EXPECT_NE(std::string(error.what())
+                  .find("unknown_plugin_key.yaml:11:5: unknown key "
+                        "'seed_planner.straight_line.pionts' (straight_line takes: points)"),
               std::string::npos);
   }
 }

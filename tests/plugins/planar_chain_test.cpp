@@ -61,7 +61,8 @@ TEST(PlanarChain, PointJacobianMatchesFiniteDifferences) {
       Eigen::Vector4d qp = q, qm = q;
       qp[j] += h;
       qm[j] -= h;
-      const Eigen::Vector3d numeric = (chain->linkPoses(qp)[link] * local - chain->linkPoses(qm)[link] * local) / (2 * h);
+      const Eigen::Vector3d numeric =
+          (chain->linkPoses(qp)[link] * local - chain->linkPoses(qm)[link] * local) / (2 * h);
       EXPECT_NEAR((numeric - jacobian.col(j)).norm(), 0.0, 1e-7);  // O(h^2) plus rounding O(1e-16/h)
     }
   }
@@ -98,8 +99,9 @@ TEST(PlanarChain, AdjacentLinksAreNotChecked) {
 TEST(PlanarChain, LoadsARobotFileAndConvertsLimitsToRadians) {
   RobotSource source;
   source.file = "inline.yaml";
-  source.text = "planar_chain:\n  base: [1, 2]\n  link_lengths: [3, 4]\n  link_width: 1\n"
-                "  joint_limits: [[-90, 90], [-45, 45]]\n";
+  source.text =
+      "planar_chain:\n  base: [1, 2]\n  link_lengths: [3, 4]\n  link_width: 1\n"
+      "  joint_limits: [[-90, 90], [-45, 45]]\n";
   auto robot = planar_chain::loadPlanarChain(source);
   EXPECT_EQ(robot->dof(), 2);
   EXPECT_NEAR(robot->jointLimit(1).upper, deg(45), kExact);
@@ -124,9 +126,11 @@ TEST(PlanarChain, LoadErrorsNameLineAndCause) {
   EXPECT_NE(loadError("planar_chain:\n  link_lengths: [3, 4]\n  joint_limits: [[10, -10], [0, 1]]\n")
                 .find("robot.yaml:3:17 (joint 1): planar_chain.joint_limits: joint 1 limit is inverted"),
             std::string::npos);
-  EXPECT_NE(loadError("planar_chain:\n  link_lengths: [3, 4]\n  joint_limits: [[0, 1]]\n").find("1 entries for 2 joints"),
+  EXPECT_NE(loadError("planar_chain:\n  link_lengths: [3, 4]\n  joint_limits: [[0, 1]]\n")
+                .find("1 entries for 2 joints"),
             std::string::npos);
-  EXPECT_NE(loadError("planar_chain:\n  link_lengths: [3, -4]\n").find("must be positive"), std::string::npos);
+  EXPECT_NE(loadError("planar_chain:\n  link_lengths: [3, -4]\n").find("must be positive"),
+            std::string::npos);
   EXPECT_NE(loadError("planar_chain:\n  link_lengths: [3, .nan]\n").find("finite"), std::string::npos);
 }
 

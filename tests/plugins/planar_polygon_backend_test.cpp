@@ -128,7 +128,8 @@ TEST(PlanarPolygonBackend, GradientMatchesFiniteDifferences) {
     ++checked;
     // Tolerance: central differences err by O(h^2 d''') plus rounding O(eps/h) ~ 1e-10 here;
     // 1e-5 relative leaves room for kinks of vertex-edge switches inside the stencil.
-    EXPECT_LT((numeric - d.gradient).norm(), 1e-5 * std::max(1.0, d.gradient.norm())) << "q = " << q.transpose();
+    EXPECT_LT((numeric - d.gradient).norm(), 1e-5 * std::max(1.0, d.gradient.norm()))
+        << "q = " << q.transpose();
   }
   EXPECT_GE(checked, 50);
 }

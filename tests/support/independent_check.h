@@ -21,7 +21,8 @@ inline double crossZ(const Pt& o, const Pt& a, const Pt& b) {
 inline bool properOrTouchingCross(const Pt& a, const Pt& b, const Pt& c, const Pt& d) {
   const double d1 = crossZ(c, d, a), d2 = crossZ(c, d, b), d3 = crossZ(a, b, c), d4 = crossZ(a, b, d);
   return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0) &&
-         std::min(a.x(), b.x()) <= std::max(c.x(), d.x()) && std::min(c.x(), d.x()) <= std::max(a.x(), b.x()) &&
+         std::min(a.x(), b.x()) <= std::max(c.x(), d.x()) &&
+         std::min(c.x(), d.x()) <= std::max(a.x(), b.x()) &&
          std::min(a.y(), b.y()) <= std::max(c.y(), d.y()) && std::min(c.y(), d.y()) <= std::max(a.y(), b.y());
 }
 
@@ -29,7 +30,8 @@ inline bool insidePolygon(const Pt& p, const std::vector<Pt>& poly) {
   bool inside = false;  // even-odd ray casting
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
     if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
-        p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x()) {
+        p.x() <
+            (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x()) {
       inside = !inside;
     }
   }
@@ -46,7 +48,8 @@ inline bool polygonsOverlap(const std::vector<Pt>& a, const std::vector<Pt>& b) 
 }
 
 /** Link rectangles of a planar chain, by its own forward kinematics. */
-inline std::vector<std::vector<Pt>> linkRectangles(const planar_chain::ChainSpec& spec, const Eigen::VectorXd& q) {
+inline std::vector<std::vector<Pt>> linkRectangles(const planar_chain::ChainSpec& spec,
+                                                   const Eigen::VectorXd& q) {
   std::vector<std::vector<Pt>> out;
   Pt origin = spec.base;
   double angle = 0.0;
@@ -62,7 +65,8 @@ inline std::vector<std::vector<Pt>> linkRectangles(const planar_chain::ChainSpec
 }
 
 /** Whether configuration q collides with a polygon, the bounds, or itself (non-adjacent links). */
-inline bool collidesIndependently(const planar_chain::ChainSpec& spec, const World& world, const Eigen::VectorXd& q) {
+inline bool collidesIndependently(const planar_chain::ChainSpec& spec, const World& world,
+                                  const Eigen::VectorXd& q) {
   const auto links = linkRectangles(spec, q);
   for (std::size_t i = 0; i < links.size(); ++i) {
     for (const Body& body : world.obstacles) {
@@ -70,7 +74,8 @@ inline bool collidesIndependently(const planar_chain::ChainSpec& spec, const Wor
     }
     if (world.bounds) {
       for (const Pt& p : links[i]) {
-        if ((p.array() <= world.bounds->min.array()).any() || (p.array() >= world.bounds->max.array()).any()) {
+        if ((p.array() <= world.bounds->min.array()).any() ||
+            (p.array() >= world.bounds->max.array()).any()) {
           return true;
         }
       }

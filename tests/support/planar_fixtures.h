@@ -9,9 +9,12 @@
 
 namespace varplan::test {
 
-inline double deg(double degrees) { return degrees * std::numbers::pi / 180.0; }
+inline double deg(double degrees) {
+  return degrees * std::numbers::pi / 180.0;
+}
 
-inline std::unique_ptr<planar_chain::PlanarChainModel> makeChain(std::vector<double> lengths, double width = 2.0,
+inline std::unique_ptr<planar_chain::PlanarChainModel> makeChain(std::vector<double> lengths,
+                                                                 double width = 2.0,
                                                                  std::vector<JointLimit> limits = {}) {
   planar_chain::ChainSpec spec;
   spec.link_lengths = std::move(lengths);

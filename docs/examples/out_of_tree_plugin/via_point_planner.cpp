@@ -18,7 +18,8 @@ class ViaPointPlanner final : public varplan::SeedPlanner {
     varplan::SeedResult result;
     result.milestones = 3;
     const varplan::PathChecker& checker = request.checker;
-    if (!checker.isValid(via) || !checker.segmentFree(request.start, via) || !checker.segmentFree(via, request.goal)) {
+    if (!checker.isValid(via) || !checker.segmentFree(request.start, via) ||
+        !checker.segmentFree(via, request.goal)) {
       result.status = varplan::SeedStatus::Infeasible;
       result.message = "the path through the via point is blocked";
       return result;
@@ -32,8 +33,8 @@ class ViaPointPlanner final : public varplan::SeedPlanner {
 }  // namespace
 
 VARPLAN_REGISTER_PLUGINS(registrar) {
-  registrar.addSeedPlanner("via_point", "start, then a given via configuration, then goal (out-of-tree example)",
-                           {{"via", std::vector<double>{}, "the via configuration, in angle_unit",
-                             varplan::ParameterUnit::Angle}},
-                           [] { return std::make_unique<ViaPointPlanner>(); });
+  registrar.addSeedPlanner(
+      "via_point", "start, then a given via configuration, then goal (out-of-tree example)",
+      {{"via", std::vector<double>{}, "the via configuration, in angle_unit", varplan::ParameterUnit::Angle}},
+      [] { return std::make_unique<ViaPointPlanner>(); });
 }

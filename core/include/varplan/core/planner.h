@@ -92,8 +92,8 @@ struct PlanResult {
   std::string seed_status;
   std::optional<PathSummary> seed;
   OptimizationSummary optimized;
-  Path seed_path;                                 ///< problem units; first/last exactly start/goal
-  Path path;                                      ///< the returned path, problem units
+  Path seed_path;                                    ///< problem units; first/last exactly start/goal
+  Path path;                                         ///< the returned path, problem units
   std::map<std::string, ParameterValue> parameters;  ///< every effective parameter
 };
 

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the dependencies (as root), checks formatting, builds with warnings as
+# errors and runs the whole test suite; then does the same under AddressSanitizer
+# and UndefinedBehaviorSanitizer. Build trees: build/release, build/sanitize.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=${VARPLAN_JOBS:-2}
+
+bash tools/install-deps.sh
+
+echo "== clang-format check"
+git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run -Werror
+
+run_suite() {
+  local dir=$1
+  shift
+  echo "== configure $dir ($*)"
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVARPLAN_WERROR=ON "$@" > "$dir.configure.log" \
+    || { cat "$dir.configure.log"; return 1; }
+  echo "== build $dir"
+  cmake --build "$dir" -j"$jobs"
+  echo "== test $dir"
+  ctest --test-dir "$dir" -j"$jobs" --output-on-failure
+}
+
+mkdir -p build
+run_suite build/release -DVARPLAN_BUILD_BENCHMARKS=ON
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  run_suite build/sanitize -DVARPLAN_SANITIZE=ON -DVARPLAN_BUILD_BENCHMARKS=OFF
+echo "== all tests passed (release and sanitizers)"
