@@ -27,14 +27,15 @@ add_executable(varplan_tests
   plugins/convex_distance_test.cpp
   plugins/planar_chain_test.cpp
   plugins/planar_polygon_backend_test.cpp
+  plugins/sbl_test.cpp
   cli/bundled_problems_test.cpp
   cli/cli_json_test.cpp)
 target_include_directories(varplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(varplan_tests PRIVATE ${test_defs})
 target_link_libraries(varplan_tests PRIVATE
-  varplan_planar_chain_model varplan_planar_polygon_backend varplan_cli GTest::gtest_main)
+  varplan_planar_chain_model varplan_planar_polygon_backend varplan_sbl_planner varplan_cli GTest::gtest_main)
 add_dependencies(varplan_tests varplan_plugin_broken_abi varplan_plugin_not_a_plugin varplan_plugin_throwing
-  varplan_plugin_planar_chain varplan_plugin_planar_polygon varplan_plugin_straight_line)
+  varplan_plugins)
 gtest_discover_tests(varplan_tests DISCOVERY_TIMEOUT 60)
 
 # The C++ API example of docs/, built and run.
@@ -58,7 +59,7 @@ set(bad_input_cases
   "degenerate_polygon|${bad}/degenerate_polygon.yaml|degenerate_world.yaml:2:3 .polygon 2.: the polygon has zero area"
   "self_intersecting_polygon|${bad}/self_intersecting_polygon.yaml|bowtie_world.yaml:2:3 .polygon 1.: the polygon is not simple"
   "missing_robot_file|${bad}/missing_robot_file.yaml|missing_robot_file.yaml:2:8: robot: robot file not found"
-  "unknown_plugin|${bad}/unknown_plugin.yaml|unknown_plugin.yaml:7:9: unknown seed plugin 'straight_lin'. available: straight_line"
+  "unknown_plugin|${bad}/unknown_plugin.yaml|unknown_plugin.yaml:7:9: unknown seed plugin 'straight_lin'. available: sbl, straight_line"
   "unknown_plugin_key|${bad}/unknown_plugin_key.yaml|unknown_plugin_key.yaml:11:5: unknown key 'seed_planner.straight_line.pionts'"
   "bad_angle_unit|${bad}/bad_angle_unit.yaml|bad_angle_unit.yaml:4:13: angle_unit: must be 'deg' or 'rad'"
   "future_format|${bad}/future_format.yaml|future_format.yaml:1:17: format_version: unsupported version 2"
@@ -91,3 +92,7 @@ if(VARPLAN_BUILD_BENCHMARKS)
   target_link_libraries(planar_distance_benchmark PRIVATE
     varplan_planar_chain_model varplan_planar_polygon_backend benchmark::benchmark)
 endif()
+add_test(NAME bad_input.sbl_start_in_collision COMMAND ${expect} 2 "start_in_collision.yaml:4:8: start is in collision"
+  $<TARGET_FILE:varplan> plan ${bad}/start_in_collision.yaml --quiet --set plugins.seed=sbl)
+add_test(NAME sbl.no_path_is_exit_one COMMAND ${expect} 1 "no_seed: seed planner sbl found no path .milestone_limit"
+  $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/separate_components.yaml)

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build/release -j"${VARPLAN_JOBS:-2}" --target varplan varplan_plugins
-problem=${1:-problems/planar/six_link_open_field.yaml}
+problem=${1:-problems/planar/six_link_five_obstacles.yaml}
 build/release/bin/varplan check "$problem"
 build/release/bin/varplan plan "$problem" --svg build/example.svg
 echo "picture: build/example.svg" >&2

@@ -253,6 +253,7 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
   SeedResult seed = seed_planner->plan(request);
   const double seed_seconds = secondsSince(seed_start);
   result.seed_status = toString(seed.status);
+  result.seed_milestones = seed.milestones;
   if (seed.status != SeedStatus::Found) {
     result.status = PlanStatus::NoSeed;
     result.message = "seed planner " + problem.plugins.seed + " found no path (" + toString(seed.status) +

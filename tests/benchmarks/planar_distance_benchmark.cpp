@@ -19,7 +19,8 @@ struct Scene12 {
   Scene12() {
     world.obstacles.push_back(square(30, 20, 8));
     world.obstacles.push_back(polygonBody({{-40, 10}, {-28, 14}, {-34, 26}}));
-    world.obstacles.push_back(polygonBody({{10, -45}, {25, -45}, {25, -30}, {17, -38}, {10, -30}}));  // concave
+    world.obstacles.push_back(
+        polygonBody({{10, -45}, {25, -45}, {25, -30}, {17, -38}, {10, -30}}));  // concave
     world.obstacles.push_back(square(-20, -40, 10));
     world.bounds = PlanarBounds{{-80, -80}, {80, 80}};
     backend = std::make_unique<planar_polygon::PlanarPolygonBackend>(*chain, world, CollisionOptions{});
@@ -38,7 +39,8 @@ void BM_PlanarDistance12Link4Obstacles(benchmark::State& state) {
   const bool gradient = state.range(0) != 0;
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(scene.backend->distance(scene.configurations[k++ % scene.configurations.size()], gradient));
+    benchmark::DoNotOptimize(
+        scene.backend->distance(scene.configurations[k++ % scene.configurations.size()], gradient));
   }
 }
 BENCHMARK(BM_PlanarDistance12Link4Obstacles)->Arg(0)->Arg(1)->ArgNames({"gradient"});
@@ -47,7 +49,8 @@ void BM_PlanarInCollision12Link4Obstacles(benchmark::State& state) {
   static const Scene12 scene;
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(scene.backend->inCollision(scene.configurations[k++ % scene.configurations.size()]));
+    benchmark::DoNotOptimize(
+        scene.backend->inCollision(scene.configurations[k++ % scene.configurations.size()]));
   }
 }
 BENCHMARK(BM_PlanarInCollision12Link4Obstacles);

@@ -135,7 +135,8 @@ int runPlugins(std::ostream& out) {
         << (info.library.empty() ? "(built in)" : info.library.string()) << "\n    " << info.description
         << '\n';
     for (const ParameterSpec& spec : info.parameters) {
-      out << "    " << spec.name << " = " << toString(spec.default_value) << ": " << spec.description << '\n';
+      out << "    " << spec.name << " = " << toString(spec.default_value)
+          << (spec.unit == ParameterUnit::Angle ? " rad" : "") << ": " << spec.description << '\n';
     }
   }
   for (const BrokenPlugin& broken : registry.brokenPlugins()) {

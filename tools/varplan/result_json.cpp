@@ -42,7 +42,10 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
                     {"solver", result.plugins.solver}};
   if (!result.message.empty()) out["message"] = result.message;
   out["seed_status"] = result.seed_status;
-  if (result.seed) out["seed"] = summaryJson(*result.seed);
+  if (result.seed) {
+    out["seed"] = summaryJson(*result.seed);
+    out["seed"]["milestones"] = result.seed_milestones;
+  }
   if (result.optimized.ran) {
     nlohmann::json optimized = summaryJson(result.optimized.path);
     optimized["iterations"] = result.optimized.iterations;

@@ -90,6 +90,7 @@ struct PlanResult {
   int dof = 0;
   PluginSelection plugins;  ///< effective names
   std::string seed_status;
+  std::size_t seed_milestones = 0;  ///< milestones (or samples) the seed planner generated
   std::optional<PathSummary> seed;
   OptimizationSummary optimized;
   Path seed_path;                                    ///< problem units; first/last exactly start/goal

@@ -1,0 +1,5 @@
+add_library(varplan_sbl_planner STATIC sbl_planner.cpp density_grid.cpp)
+target_include_directories(varplan_sbl_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(varplan_sbl_planner PUBLIC varplan_core)
+set_target_properties(varplan_sbl_planner PROPERTIES CXX_VISIBILITY_PRESET hidden)
+varplan_add_plugin(sbl SOURCES sbl_plugin.cpp LIBRARIES varplan_sbl_planner)
