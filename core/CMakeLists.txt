@@ -2,6 +2,7 @@ add_library(varplan_core SHARED
   src/boundary_value_problem.cpp
   src/collision_backend.cpp
   src/errors.cpp
+  src/finite_difference_equations.cpp
   src/geometry.cpp
   src/path_checker.cpp
   src/path_utils.cpp
@@ -11,10 +12,12 @@ add_library(varplan_core SHARED
   src/plugin_parameters.cpp
   src/plugin_registry.cpp
   src/problem_loader.cpp
+  src/relaxation.cpp
   src/robot_model.cpp
   src/seed_planner.cpp
   src/source_locator.cpp
   src/termination.cpp
+  src/variational.cpp
   src/world_loader.cpp
   src/yaml_fields.cpp
 )

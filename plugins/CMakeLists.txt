@@ -1,3 +1,5 @@
+add_subdirectory(kinsol)
+add_subdirectory(newton)
 add_subdirectory(planar_chain)
 add_subdirectory(planar_polygon)
 add_subdirectory(sbl)
@@ -5,4 +7,5 @@ add_subdirectory(straight_line)
 
 # Every in-tree plugin, for targets that need them all built.
 add_custom_target(varplan_plugins DEPENDS
-  varplan_plugin_planar_chain varplan_plugin_planar_polygon varplan_plugin_sbl varplan_plugin_straight_line)
+  varplan_plugin_kinsol varplan_plugin_newton varplan_plugin_planar_chain varplan_plugin_planar_polygon
+  varplan_plugin_sbl varplan_plugin_straight_line)

@@ -28,6 +28,7 @@ add_executable(varplan_tests
   plugins/planar_chain_test.cpp
   plugins/planar_polygon_backend_test.cpp
   plugins/sbl_test.cpp
+  core/variational_test.cpp
   cli/bundled_problems_test.cpp
   cli/cli_json_test.cpp)
 target_include_directories(varplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,6 +8,7 @@ packages=(
   clang-format
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libsundials-dev
 )
 
 missing=()

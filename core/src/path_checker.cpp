@@ -42,8 +42,9 @@ bool PathChecker::segmentFree(const Configuration& a, const Configuration& b) co
   return segmentFree(a, distance(a), b, distance(b));
 }
 
-bool PathChecker::segmentFree(const Configuration& a, double da, const Configuration& b, double db) const {
-  if (da <= 0.0 || db <= 0.0) return false;
+bool PathChecker::segmentFree(const Configuration& a, double da, const Configuration& b, double db,
+                              double clearance) const {
+  if (da <= clearance || db <= clearance) return false;
   const double rate = sweepRate(a, b);
   // First in, first out: every midpoint of one level before the next (bisection order).
   std::deque<Interval> pending{{0.0, da, 1.0, db}};
@@ -51,11 +52,11 @@ bool PathChecker::segmentFree(const Configuration& a, double da, const Configura
   while (!pending.empty()) {
     const Interval piece = pending.front();
     pending.pop_front();
-    if (piece.lowerBound(rate) > 0.0) continue;
+    if (piece.lowerBound(rate) > clearance) continue;
     if (++evaluations > kMaxEvaluationsPerSegment) return false;  // not certifiable: refuse
     const double tm = 0.5 * (piece.t0 + piece.t1);
     const double dm = distance(a + tm * (b - a));
-    if (dm <= 0.0) return false;
+    if (dm <= clearance) return false;
     pending.push_back({piece.t0, piece.d0, tm, dm});
     pending.push_back({tm, dm, piece.t1, piece.d1});
   }
@@ -84,7 +85,10 @@ ContinuousDistance PathChecker::segmentDistance(const Configuration& a, const Co
     const Interval piece = pending.top();
     const double bound = piece.lowerBound(rate);
     const double tolerance = std::max(kAbsTolerance, kRelTolerance * std::abs(result.upper_bound));
-    if (bound >= result.upper_bound - tolerance || result.evaluations >= kMaxEvaluationsPerSegment) {
+    // Done when the bound is within tolerance and, for a free segment, positive: a free
+    // segment is never reported with a negative clearance.
+    const bool settled = bound >= result.upper_bound - tolerance && bound > 0.0;
+    if (settled || result.evaluations >= kMaxEvaluationsPerSegment) {
       result.lower_bound = std::min(bound, result.upper_bound);
       return result;
     }
@@ -130,7 +134,7 @@ ContinuousDistance PathChecker::pathDistance(const Path& path) const {
   return best;
 }
 
-bool PathChecker::pathFree(const Path& path) const {
+bool PathChecker::pathFree(const Path& path, double clearance) const {
   if (path.empty()) return false;
   for (const Configuration& q : path) {
     if (!robot_.withinLimits(q)) return false;
@@ -138,10 +142,10 @@ bool PathChecker::pathFree(const Path& path) const {
   std::vector<double> distances(path.size());
   for (std::size_t k = 0; k < path.size(); ++k) {
     distances[k] = distance(path[k]);
-    if (distances[k] <= 0.0) return false;
+    if (distances[k] <= clearance) return false;
   }
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    if (!segmentFree(path[k], distances[k], path[k + 1], distances[k + 1])) return false;
+    if (!segmentFree(path[k], distances[k], path[k + 1], distances[k + 1], clearance)) return false;
   }
   return true;
 }

@@ -8,6 +8,7 @@
 #include "plugin_parameters.h"
 #include "varplan/core/errors.h"
 #include "varplan/core/path_utils.h"
+#include "varplan/core/variational.h"
 
 namespace varplan {
 namespace {
@@ -81,6 +82,71 @@ void recordCommonParameters(const Problem& problem, const RobotModel& robot, Pla
 
 void warn(const PlanOptions& options, const std::string& message) {
   if (options.progress) options.progress("warning: " + message);
+}
+
+VariationalSettings variationalSettings(const Problem& problem, const RobotModel& robot) {
+  const VariationalOptions& v = problem.variational;
+  if (v.potential != "paper") {
+    throw InputError(
+        locate(problem, "variational.potential"),
+        "variational.potential: '" + v.potential + "' is not available in this build (only 'paper')");
+  }
+  VariationalSettings settings;
+  settings.c1 = v.c1;
+  settings.c2 = v.c2;
+  settings.d0 = v.d0.value_or(robot.isPlanar() ? kPlanarD0 : kSpatialD0);
+  settings.weights = v.weights.empty()
+                         ? Eigen::VectorXd::Ones(robot.dof())
+                         : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.weights.data(), robot.dof()));
+  settings.formulation = v.formulation == "penalty" ? Formulation::Penalty : Formulation::Paper;
+  settings.mesh_points = v.mesh_points;
+  return settings;
+}
+
+/** Relaxes the seed; returns the optimised path if it is certified and the solver moved it. */
+void optimiseStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
+                   const Scene& scene, const Path& seed_path, const PlanOptions& options,
+                   PlanResult& result) {
+  std::unique_ptr<BvpSolver> solver = registry.createBvpSolver(problem.plugins.solver);
+  BvpOptions bvp;
+  bvp.max_iterations = problem.variational.max_iterations;
+  bvp.tolerance = problem.variational.tolerance;
+  bvp.termination = Termination(0.0, options.cancel);
+  if (options.on_iterate) {
+    bvp.on_iterate = [&options](int iteration, const Eigen::MatrixXd& Z) {
+      Path path;
+      for (Eigen::Index k = 0; k < Z.cols(); ++k) path.push_back(Z.col(k).head(Z.rows() / 2));
+      options.on_iterate(iteration, path);
+    };
+  }
+  if (options.progress) options.progress("optimiser: relaxing with " + problem.plugins.solver);
+  const auto start = std::chrono::steady_clock::now();
+  const OptimizationOutcome outcome =
+      optimizePath(*scene.checker, seed_path, variationalSettings(problem, *scene.robot), *solver,
+                   resolved.solver_parameters, bvp);
+  const double seconds = secondsSince(start);
+  OptimizationSummary& optimized = result.optimized;
+  optimized.ran = true;
+  optimized.iterations = outcome.solver.iterations;
+  optimized.converged = outcome.solver.stopped_by == BvpStop::Converged;
+  optimized.stopped_by = toString(outcome.solver.stopped_by);
+  const bool moved = outcome.solver.iterations > 0;
+  const bool certified = moved && scene.checker->pathFree(outcome.path);
+  optimized.returned_seed = !certified;
+  const Path& chosen = certified ? outcome.path : seed_path;
+  optimized.path = summarise(problem, scene, chosen, seconds);
+  result.path = toProblemPath(problem, *scene.robot, chosen);
+  result.status = PlanStatus::Success;  // the seed was certified before the optimiser ran
+  if (!outcome.solver.message.empty()) result.message = "optimiser: " + outcome.solver.message;
+  if (!certified) {
+    result.message += std::string(result.message.empty() ? "" : "; ") +
+                      (moved ? "the optimised path failed certification; the seed is returned"
+                             : "the optimiser accepted no iterate; the seed is returned");
+  }
+  if (options.progress) {
+    options.progress("optimiser: " + std::to_string(optimized.iterations) + " iterations, stopped by " +
+                     optimized.stopped_by + ", length " + formatDouble(optimized.path.path_length));
+  }
 }
 
 }  // namespace
@@ -273,12 +339,7 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
   }
 
   if (optimise) {
-    // The variational optimiser is wired in by the optimiser issue; until then a
-    // selected solver cannot be run, and the pipeline says so instead of pretending.
-    result.status = PlanStatus::OptimizerFailed;
-    result.message =
-        "solver '" + problem.plugins.solver + "' is registered but the variational optimiser is not built";
-    result.path = result.seed_path;
+    optimiseStage(problem, registry, resolved, scene, seed.path, options, result);
     return result;
   }
   if (options.progress)

@@ -234,8 +234,9 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   readSeedPlanner(doc, problem);
   readBvpSolver(doc, problem);
   readVariational(doc, problem.variational);
-  if (doc.has("variational") && doc.map("variational").has("weights")) {
-    problem.locator.remember("variational.weights", doc.map("variational").node("weights"));
+  if (doc.has("variational")) {
+    const detail::Fields v = doc.map("variational");
+    for (const std::string& key : v.keys()) problem.locator.remember(v.path(key), v.node(key));
   }
   readMultiStart(doc, problem.multi_start);
   return problem;

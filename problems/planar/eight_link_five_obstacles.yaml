@@ -9,10 +9,14 @@ start: [-49.9, 21.6, 2.5, 13.4, 11.0, 29.2, 17.1, 37.6]
 goal: [81.1, 27.8, 31.5, -14.1, 21.6, 7.0, -39.3, 39.1]
 plugins:
   seed: sbl
-  solver: none
+  solver: kinsol
 seed_planner:
   rng_seed: 1
   time_limit: 30
   sbl:
     max_milestones: 20000
     rho: 30
+variational:
+  # Fine enough that no mesh segment sweeps the arm past the short reach of the
+  # potential (about 0.8 cm for c1 = 1e30, d0 = 0.1) between its midpoints.
+  mesh_points: 200

@@ -9,10 +9,14 @@ start: [-55.7, -23.4]
 goal: [37.5, -39.2]
 plugins:
   seed: sbl
-  solver: none
+  solver: kinsol
 seed_planner:
   rng_seed: 1
   time_limit: 30
   sbl:
     max_milestones: 20000
     rho: 30
+variational:
+  # Fine enough that no mesh segment sweeps the arm past the short reach of the
+  # potential (about 0.8 cm for c1 = 1e30, d0 = 0.1) between its midpoints.
+  mesh_points: 200

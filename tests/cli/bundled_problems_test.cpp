@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iostream>
 #include <numbers>
 
 #include "planar_chain_model.h"
@@ -46,6 +47,18 @@ TEST_P(BundledProblem, PlansACertifiedPathThatAnIndependentCheckAccepts) {
   constexpr double kDenseStep = 0.05 * std::numbers::pi / 180.0;  // 0.05 degree per joint between samples
   EXPECT_FALSE(pathCollidesIndependently(chain.spec(), problem.world, internal, kDenseStep));
   EXPECT_GT(result.seed->min_distance, 0.0);
+  if (result.optimized.ran) {
+    // The functional trades length for clearance (the paper's 2-DOF, 6-obstacle row grew
+    // 321 to 327), so at most 5 % longer; from 6 DOF up the seed's wandering must go.
+    EXPECT_LE(result.optimized.path.path_length, 1.05 * result.seed->path_length);
+    if (result.dof >= 6) {
+      EXPECT_LT(result.optimized.path.path_length, result.seed->path_length);
+    }
+    EXPECT_GT(result.optimized.path.min_distance, 0.0);
+    std::cout << std::filesystem::path(GetParam()).stem().string() << ": seed " << result.seed->path_length
+              << " -> optimised " << result.optimized.path.path_length << " (" << result.optimized.iterations
+              << " iterations, " << result.optimized.stopped_by << ")\n";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Planar, BundledProblem, ::testing::ValuesIn(bundledProblems()),

@@ -30,7 +30,7 @@ TEST(ProblemLoader, ReadsTheFileAndAppliesDefaults) {
   EXPECT_EQ(problem.world.obstacles.size(), 1u);
   ASSERT_TRUE(problem.world.bounds.has_value());
   EXPECT_DOUBLE_EQ(problem.variational.c1, 1e30);
-  EXPECT_EQ(problem.variational.formulation, "paper");
+  EXPECT_EQ(problem.variational.formulation, "penalty");
 }
 
 TEST(ProblemLoader, OverridesReachAnyDepth) {

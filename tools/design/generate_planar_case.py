@@ -61,8 +61,10 @@ def write_case(args, robot, world, start, goal, attempt):
         f.write(f"format_version: 1\nrobot: ../../robots/planar/{args.robot_name}.yaml\n")
         f.write(f"world: ../../worlds/planar/{args.world_name}.yaml\nangle_unit: deg\n")
         f.write(f"start: {flow(start)}\ngoal: {flow(goal)}\n")
-        f.write("plugins:\n  seed: sbl\n  solver: none\n")
+        f.write("plugins:\n  seed: sbl\n  solver: kinsol\n")
         f.write(f"seed_planner:\n  rng_seed: 1\n  time_limit: 30\n  sbl:\n    max_milestones: 20000\n    rho: {flow(args.rho)}\n")
+        f.write("variational:\n  # Fine enough that no mesh segment sweeps the arm past the short reach of the\n"
+                "  # potential (about 0.8 cm for c1 = 1e30, d0 = 0.1) between its midpoints.\n  mesh_points: 200\n")
 
 
 def main():

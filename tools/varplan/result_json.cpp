@@ -51,6 +51,7 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
     optimized["iterations"] = result.optimized.iterations;
     optimized["converged"] = result.optimized.converged;
     optimized["stopped_by"] = result.optimized.stopped_by;
+    optimized["returned_seed"] = result.optimized.returned_seed;
     out["optimized"] = optimized;
   } else {
     out["optimized"] = nullptr;  // plugins.solver: none, or no seed to optimise

@@ -40,16 +40,19 @@ class PathChecker {
 
   /** \brief Certifies the continuous segment free, testing midpoints first (bisection order). */
   bool segmentFree(const Configuration& a, const Configuration& b) const;
-  /** \brief Same, for a segment whose end distances are already known. */
-  bool segmentFree(const Configuration& a, double da, const Configuration& b, double db) const;
+  /** \brief Same, for a segment whose end distances are already known; with a clearance,
+   *  certifies that the distance stays above it (not only above zero). */
+  bool segmentFree(const Configuration& a, double da, const Configuration& b, double db,
+                   double clearance = 0.0) const;
 
   /** \brief Least distance along the segment, certified within
    *  max(abs_tolerance, rel_tolerance * |minimum|); stops early on a collision. */
   ContinuousDistance segmentDistance(const Configuration& a, const Configuration& b) const;
   /** \brief Least distance along the whole continuous path (every point and segment). */
   ContinuousDistance pathDistance(const Path& path) const;
-  /** \brief Whether every point is within limits and the whole continuous path is free. */
-  bool pathFree(const Path& path) const;
+  /** \brief Whether every point is within limits and the whole continuous path is free
+   *  (its distance certified above `clearance`, zero by default). */
+  bool pathFree(const Path& path, double clearance = 0.0) const;
 
   static constexpr double kAbsTolerance = 1e-4;  ///< contract: certified within 1e-4 absolute
   static constexpr double kRelTolerance = 1e-3;  ///< ... or 1e-3 relative

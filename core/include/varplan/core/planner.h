@@ -81,7 +81,8 @@ struct OptimizationSummary {
   int iterations = 0;
   bool converged = false;
   std::string stopped_by;
-  bool ran = false;  ///< false when plugins.solver is "none"
+  bool ran = false;            ///< false when plugins.solver is "none"
+  bool returned_seed = false;  ///< the optimiser accepted no iterate, so the seed is returned
 };
 
 struct PlanResult {
@@ -100,6 +101,8 @@ struct PlanResult {
 
 struct PlanOptions {
   const CancelToken* cancel = nullptr;
+  /** Called with each accepted relaxation iterate (iteration, path in internal units). */
+  std::function<void(int, const Path&)> on_iterate;
   std::function<void(const std::string&)> progress;  ///< progress messages (the CLI prints them)
 };
 

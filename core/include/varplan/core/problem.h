@@ -36,7 +36,9 @@ struct VariationalOptions {
   double tolerance = 1.0e-6;
   std::vector<double> weights;  ///< diagonal of W; empty: identity
   int mesh_points = 0;          ///< 0: keep the seed's milestones
-  std::string formulation = "paper";
+  /** penalty (W q'' = +dP/dq) is the default: measured shorter or as short with more clearance
+   *  than paper on the bundled cases (docs/variational.md). */
+  std::string formulation = "penalty";
   std::string potential = "paper";
 };
 

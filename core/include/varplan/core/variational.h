@@ -1,0 +1,97 @@
+#pragma once
+/** \file
+ * \brief The variational formulation of Dasgupta, Gupta and Singla (Sections 3 and 4).
+ *
+ * L = K - P, K = 1/2 q'^T W q' (eq. 5), P(q) = c1 exp(-c2 (d/d0)^2) outside obstacles
+ * and c1 inside (eq. 6). Its Euler-Lagrange equation W q'' = -dP/dq (eq. 7) becomes the
+ * first-order system z = (q, Y), dz/du = (Y, -W^-1 dP/dq) (eqs. 8-9). The `penalty`
+ * formulation is the minimiser of the integral of K + P instead: W q'' = +dP/dq.
+ */
+#include <vector>
+
+#include "varplan/core/boundary_value_problem.h"
+#include "varplan/core/path_checker.h"
+
+namespace varplan {
+
+/** \brief P(d) and its first two derivatives with respect to d. */
+struct PotentialValue {
+  double value;
+  double first;
+  double second;
+};
+
+/** \brief Eq. (6): c1 for d <= 0 (in collision, zero derivatives), else c1 exp(-c2 (d/d0)^2). */
+PotentialValue paperPotential(double d, double c1, double c2, double d0);
+
+enum class Formulation { Paper, Penalty };
+
+struct VariationalSettings {
+  double c1 = 1.0e30;
+  double c2 = 1.0;
+  double d0 = 0.1;
+  Eigen::VectorXd weights;  ///< diagonal of W (size dof)
+  Formulation formulation = Formulation::Paper;
+  int mesh_points = 0;  ///< 0: the seed's points
+};
+
+/** \brief d at which the repulsion |P'(d)| of eq. (6) is largest: d0 / sqrt(2 c2). Closer to
+ *  an obstacle the force fades to zero at contact, where P is flat at its maximum c1. */
+double peakForceDistance(double c2, double d0);
+
+/** \brief The BVP of eqs. (8)-(9) with q fixed at both ends (eqs. 17-18); every iterate must
+ *  keep the whole continuous path within the limits and collision-free (admissible()). */
+class VariationalBvp final : public BoundaryValueProblem {
+ public:
+  /** \param clearance_floor admissible iterates keep a certified distance above it. */
+  VariationalBvp(const PathChecker& checker, VariationalSettings settings, Eigen::VectorXd mesh,
+                 double clearance_floor = 0.0);
+
+  int stateSize() const override { return 2 * dof_; }
+  const Eigen::VectorXd& mesh() const override { return mesh_; }
+  Eigen::VectorXd rhs(const Eigen::VectorXd& z) const override;
+  /** \brief [[0, I], [-s W^-1 H, 0]] with H = P''(d) grad d grad d^T + P'(d) hess d, the
+   *  Hessian of d by central differences of its analytic gradient (s = +1 paper, -1 penalty). */
+  Eigen::MatrixXd rhsJacobian(const Eigen::VectorXd& z) const override;
+  std::vector<int> fixedAtStart() const override;
+  std::vector<int> fixedAtEnd() const override;
+  bool admissible(const Eigen::MatrixXd& Z) const override;
+
+  /** \brief dP/dq at q. */
+  Eigen::VectorXd potentialGradient(const Configuration& q) const;
+  /** \brief The mesh solution of a path (Y from central differences over u). */
+  Eigen::MatrixXd meshSolution(const Path& path) const;
+  Path pathOf(const Eigen::MatrixXd& Z) const;
+
+ private:
+  double sign() const { return settings_.formulation == Formulation::Paper ? 1.0 : -1.0; }
+
+  const PathChecker& checker_;
+  VariationalSettings settings_;
+  Eigen::VectorXd mesh_;
+  int dof_;
+  Eigen::VectorXd inverse_weights_;
+  double clearance_floor_;
+};
+
+/** \brief What optimizePath() did. */
+struct OptimizationOutcome {
+  Path path;                  ///< the optimised path (the seed's mesh when nothing was accepted)
+  BvpResult solver;           ///< iterations, why it stopped
+  std::vector<Path> history;  ///< the path after each accepted iteration (if requested)
+};
+
+/** \brief Relaxes a collision-free seed path with a BVP solver (Section 4). The seed is
+ *  resampled to settings.mesh_points if set; its points spread uniformly over u in [0, 1].
+ *
+ *  Iterates must stay within the limits and keep a certified clearance above
+ *  min(seed clearance, peakForceDistance()) less the certification tolerance. Below the
+ *  peak-force distance the potential stops pushing harder as the path gets closer, and
+ *  Newton's method is drawn to spurious stationary paths on obstacle surfaces (where P is
+ *  flat at c1); the floor keeps the paper's margin without any problem-specific constant. */
+OptimizationOutcome optimizePath(const PathChecker& checker, const Path& seed,
+                                 const VariationalSettings& settings, BvpSolver& solver,
+                                 const ParameterSet& solver_parameters, BvpOptions options,
+                                 bool record_history = false);
+
+}  // namespace varplan

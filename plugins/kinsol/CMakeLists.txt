@@ -1,0 +1,4 @@
+find_package(SUNDIALS 6 REQUIRED COMPONENTS kinsol nvecserial sunmatrixband sunlinsolband sunmatrixdense sunlinsoldense)
+varplan_add_plugin(kinsol SOURCES kinsol_solver.cpp LIBRARIES
+  SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband
+  SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

@@ -1,0 +1,173 @@
+// SUNDIALS KINSOL on the finite-difference equations: each relaxation iteration is one
+// KINSOL Newton iteration with its line search (KIN_LINESEARCH) on the equilibrated
+// equations, the Jacobian assembled analytically into a band matrix (bandwidth 3N - 1,
+// so memory and time per iteration grow linearly with the mesh) and factored by
+// SUNDIALS' band LU. The core relaxation loop refuses colliding iterates.
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_band.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cstdlib>
+#include <cstring>
+
+#include "varplan/core/errors.h"
+#include "varplan/core/plugin_api.h"
+#include "varplan/core/relaxation.h"
+
+namespace varplan {
+namespace {
+
+std::string flagName(long flag) {
+  char* name = KINGetReturnFlagName(flag);  // malloc'd by SUNDIALS
+  std::string out = name ? name : "unknown";
+  std::free(name);
+  return out;
+}
+
+/** Owns one KINSOL instance for one solve; frees everything in reverse order. */
+class KinsolSession {
+ public:
+  KinsolSession(int unknowns, int lower, int upper, bool band) {
+    if (SUNContext_Create(nullptr, &context_) != 0)
+      throw std::runtime_error("kinsol: SUNContext_Create failed");
+    memory_ = KINCreate(context_);
+    u_ = N_VNew_Serial(unknowns, context_);
+    uscale_ = N_VNew_Serial(unknowns, context_);
+    fscale_ = N_VNew_Serial(unknowns, context_);
+    N_VConst(1.0, uscale_);
+    matrix_ =
+        band ? SUNBandMatrix(unknowns, upper, lower, context_) : SUNDenseMatrix(unknowns, unknowns, context_);
+    solver_ = band ? SUNLinSol_Band(u_, matrix_, context_) : SUNLinSol_Dense(u_, matrix_, context_);
+    band_ = band;
+    if (memory_ == nullptr || u_ == nullptr || matrix_ == nullptr || solver_ == nullptr) {
+      throw std::runtime_error("kinsol: allocation failed");
+    }
+    check(KINInit(memory_, &KinsolSession::residual, u_), "KINInit");
+    check(KINSetUserData(memory_, this), "KINSetUserData");
+    check(KINSetLinearSolver(memory_, solver_, matrix_), "KINSetLinearSolver");
+    check(KINSetJacFn(memory_, &KinsolSession::jacobian), "KINSetJacFn");
+    check(KINSetErrHandlerFn(memory_, &KinsolSession::quiet, this), "KINSetErrHandlerFn");
+    check(KINSetNumMaxIters(memory_, 1), "KINSetNumMaxIters");      // one Newton iteration per call
+    check(KINSetMaxSetupCalls(memory_, 1), "KINSetMaxSetupCalls");  // a fresh Jacobian every iteration
+    check(KINSetFuncNormTol(memory_, 0.0), "KINSetFuncNormTol");    // convergence is judged by the caller
+    check(KINSetScaledStepTol(memory_, 0.0), "KINSetScaledStepTol");
+  }
+  ~KinsolSession() {
+    KINFree(&memory_);
+    SUNLinSolFree(solver_);
+    SUNMatDestroy(matrix_);
+    N_VDestroy(fscale_);
+    N_VDestroy(uscale_);
+    N_VDestroy(u_);
+    SUNContext_Free(&context_);
+  }
+  KinsolSession(const KinsolSession&) = delete;
+  KinsolSession& operator=(const KinsolSession&) = delete;
+
+  ProposedStep step(const RelaxationState& state) {
+    state_ = &state;
+    const auto n = static_cast<Eigen::Index>(state.x.size());
+    std::memcpy(N_VGetArrayPointer(u_), state.x.data(), sizeof(double) * static_cast<std::size_t>(n));
+    std::memcpy(N_VGetArrayPointer(fscale_), state.row_scale.data(),
+                sizeof(double) * static_cast<std::size_t>(n));
+    const int flag = KINSol(memory_, u_, KIN_LINESEARCH, uscale_, fscale_);
+    ProposedStep out;
+    const Eigen::Map<const Eigen::VectorXd> u(N_VGetArrayPointer(u_), n);
+    if (flag == KIN_MAXITER_REACHED || flag == KIN_SUCCESS) {
+      if (u == state.x) {
+        out.failure = "KINSOL made no step (" + flagName(flag) + ")";
+      } else {
+        out.x = u;
+      }
+    } else if (flag == KIN_LINESEARCH_NONCONV || flag == KIN_STEP_LT_STPTOL || flag == KIN_INITIAL_GUESS_OK) {
+      out.failure = "KINSOL: " + flagName(flag) + (message_.empty() ? "" : ": " + message_);
+    } else {
+      out.failure = "KINSOL: " + flagName(flag) + (message_.empty() ? "" : ": " + message_);
+      out.numerical_failure = true;
+    }
+    state_ = nullptr;
+    return out;
+  }
+
+ private:
+  static void check(int flag, const char* call) {
+    if (flag != KIN_SUCCESS)
+      throw std::runtime_error(std::string("kinsol: ") + call + " failed: " + flagName(flag));
+  }
+  static void quiet(int, const char*, const char*, char* message, void* self) {
+    static_cast<KinsolSession*>(self)->message_ = message ? message : "";
+  }
+  static int residual(N_Vector u, N_Vector f, void* self) {
+    auto& session = *static_cast<KinsolSession*>(self);
+    const RelaxationState& state = *session.state_;
+    const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(u), state.x.size());
+    const Eigen::VectorXd r = fdeResidual(state.problem, state.layout.unpack(x, state.fixed));
+    std::memcpy(N_VGetArrayPointer(f), r.data(), sizeof(double) * static_cast<std::size_t>(r.size()));
+    return r.allFinite() ? 0 : 1;
+  }
+  static int jacobian(N_Vector u, N_Vector, SUNMatrix J, void* self, N_Vector, N_Vector) {
+    auto& session = *static_cast<KinsolSession*>(self);
+    const RelaxationState& state = *session.state_;
+    const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(u), state.x.size());
+    // The relaxation loop already assembled dE/dx at its iterate; reuse it there.
+    const Eigen::SparseMatrix<double> fresh =
+        x == state.x ? Eigen::SparseMatrix<double>()
+                     : fdeJacobian(state.problem, state.layout, state.layout.unpack(x, state.fixed));
+    const Eigen::SparseMatrix<double>& jac = x == state.x ? state.jacobian : fresh;
+    SUNMatZero(J);
+    for (int column = 0; column < jac.outerSize(); ++column) {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(jac, column); it; ++it) {
+        if (session.band_) {
+          SM_ELEMENT_B(J, it.row(), column) = it.value();
+        } else {
+          SM_ELEMENT_D(J, it.row(), column) = it.value();
+        }
+      }
+    }
+    return 0;
+  }
+
+  SUNContext context_ = nullptr;
+  void* memory_ = nullptr;
+  N_Vector u_ = nullptr, uscale_ = nullptr, fscale_ = nullptr;
+  SUNMatrix matrix_ = nullptr;
+  SUNLinearSolver solver_ = nullptr;
+  bool band_ = true;
+  const RelaxationState* state_ = nullptr;
+  std::string message_;
+};
+
+class KinsolSolver final : public BvpSolver {
+ public:
+  BvpResult solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
+                  const BvpOptions& options, const ParameterSet& parameters) override {
+    const std::string& linear = parameters.getString("linear_solver");
+    if (linear != "band" && linear != "dense") {
+      throw InputError(parameters.where("linear_solver"),
+                       "linear_solver must be 'band' or 'dense', got '" + linear + "'");
+    }
+    const FdeLayout layout(problem);
+    KinsolSession session(layout.unknowns(), layout.lowerBandwidth(), layout.upperBandwidth(),
+                          linear == "band");
+    BvpOptions limited = options;
+    if (parameters.getDouble("time_limit") > 0.0)
+      limited.termination = Termination(parameters.getDouble("time_limit"));
+    return relax(problem, initial, limited,
+                 [&session](const RelaxationState& state) { return session.step(state); });
+  }
+};
+
+}  // namespace
+}  // namespace varplan
+
+VARPLAN_REGISTER_PLUGINS(registrar) {
+  registrar.addBvpSolver(
+      "kinsol", "SUNDIALS KINSOL Newton with line search on the finite-difference equations (band LU)",
+      {{"linear_solver", std::string("band"), "band (linear in the mesh) or dense",
+        varplan::ParameterUnit::None},
+       {"time_limit", 0.0, "seconds for the relaxation; 0: none", varplan::ParameterUnit::None}},
+      [] { return std::make_unique<varplan::KinsolSolver>(); });
+}

@@ -1,0 +1,1 @@
+varplan_add_plugin(newton SOURCES newton_solver.cpp)

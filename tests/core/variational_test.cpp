@@ -1,0 +1,196 @@
+// The variational BVP: the potential's derivatives, the finite-difference residual by
+// hand, its Jacobian against finite differences, and every BVP solver plugin on a
+// problem with a known solution and on one whose iterates are refused.
+#include "varplan/core/variational.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "support/planar_fixtures.h"
+#include "varplan/core/finite_difference_equations.h"
+#include "varplan/core/path_utils.h"
+#include "varplan/core/plugin_registry.h"
+
+namespace varplan::test {
+namespace {
+
+TEST(PaperPotential, DerivativesMatchFiniteDifferences) {
+  constexpr double c1 = 1e30, c2 = 1.0, d0 = 0.1, h = 1e-7;
+  for (double d : {0.02, 0.07, 0.15, 0.3, 0.6}) {
+    const PotentialValue p = paperPotential(d, c1, c2, d0);
+    EXPECT_NEAR(p.value, c1 * std::exp(-(d / d0) * (d / d0)), 1e-12 * c1);
+    const double first =
+        (paperPotential(d + h, c1, c2, d0).value - paperPotential(d - h, c1, c2, d0).value) / (2 * h);
+    const double second =
+        (paperPotential(d + h, c1, c2, d0).first - paperPotential(d - h, c1, c2, d0).first) / (2 * h);
+    EXPECT_NEAR(p.first, first, 1e-6 * std::abs(first) + 1e-300);  // relative: O(h^2 P''') / P'
+    EXPECT_NEAR(p.second, second, 1e-5 * std::abs(second) + 1e-300);
+  }
+  const PotentialValue inside = paperPotential(-0.1, c1, c2, d0);
+  EXPECT_EQ(inside.value, c1);  // eq. (6): c1 in collision, with zero gradient
+  EXPECT_EQ(inside.first, 0.0);
+  EXPECT_NEAR(peakForceDistance(c2, d0), 0.1 / std::sqrt(2.0), 1e-15);
+}
+
+/** One link of length 10 and width 2 beside a wall whose face is at x = 10.05. */
+struct OneLinkWall {
+  std::unique_ptr<planar_chain::PlanarChainModel> chain = makeChain({10});
+  World world;
+  std::unique_ptr<planar_polygon::PlanarPolygonBackend> backend;
+  std::unique_ptr<PathChecker> checker;
+  OneLinkWall() {
+    world.obstacles.push_back(polygonBody({{10.05, -5}, {12, -5}, {12, 5}, {10.05, 5}}));
+    backend = std::make_unique<planar_polygon::PlanarPolygonBackend>(*chain, world, CollisionOptions{});
+    checker = std::make_unique<PathChecker>(*chain, *backend);
+  }
+};
+
+TEST(VariationalResidual, OneJointByHand) {
+  OneLinkWall scene;
+  VariationalSettings settings;
+  settings.c1 = 1.0;  // small enough to read the numbers
+  settings.weights = Eigen::VectorXd::Constant(1, 2.0);
+  const Eigen::Vector3d mesh(0.0, 0.5, 1.0);
+  const VariationalBvp paper(*scene.checker, settings, mesh);
+  // Z columns (q, Y): the midpoint of points 1 and 2 is q = 0.01.
+  Eigen::MatrixXd Z(2, 3);
+  Z << 0.0, 0.005, 0.015, 0.3, 0.2, 0.4;
+  const Eigen::VectorXd residual = fdeResidual(paper, Z);
+  ASSERT_EQ(residual.size(), 4);
+  // First interval: no force at q = 0.0025 (d = 10.05 - 10 cos q - sin q ~ 0.0475 ... the
+  // potential is active everywhere here, so compute it exactly below).
+  auto force = [&](double q) {
+    const double d = 10.05 - 10 * std::cos(q) - std::sin(q);  // the corner (10, -1) rotated by q > 0
+    const double dd = 10 * std::sin(q) - std::cos(q);
+    return paperPotential(d, 1.0, 1.0, 0.1).first * dd;
+  };
+  // Eq. (15): q_k - q_{k-1} - h (Y_k + Y_{k-1}) / 2.
+  EXPECT_NEAR(residual[0], 0.005 - 0.5 * 0.25, 1e-15);
+  EXPECT_NEAR(residual[2], 0.010 - 0.5 * 0.30, 1e-15);
+  // Eq. (16) with W = 2: Y_k - Y_{k-1} + h W^-1 dP/dq at the midpoint (paper sign).
+  EXPECT_NEAR(residual[1], -0.1 + 0.5 * 0.5 * force(0.0025), 1e-9);
+  EXPECT_NEAR(residual[3], 0.2 + 0.5 * 0.5 * force(0.01), 1e-9);
+  // The penalty formulation flips the sign of the force term only.
+  settings.formulation = Formulation::Penalty;
+  const VariationalBvp penalty(*scene.checker, settings, mesh);
+  const Eigen::VectorXd flipped = fdeResidual(penalty, Z);
+  EXPECT_NEAR(flipped[3], 0.2 - 0.5 * 0.5 * force(0.01), 1e-9);
+  EXPECT_NEAR(flipped[2], residual[2], 1e-15);
+}
+
+TEST(VariationalResidual, JacobianMatchesFiniteDifferences) {
+  // A 3-link arm near two obstacles, paper constants; rows scaled as the solvers scale them.
+  auto chain = makeChain({6, 5, 4});
+  World world;
+  world.obstacles.push_back(square(16, -1, 2));
+  world.obstacles.push_back(polygonBody({{-2, 14}, {2, 14}, {0, 18}}));
+  planar_polygon::PlanarPolygonBackend backend(*chain, world, {});
+  PathChecker checker(*chain, backend);
+  VariationalSettings settings;
+  settings.c1 = 1e6;  // strong enough to matter at these distances, finite-difference friendly
+  settings.d0 = 1.0;
+  settings.weights = Eigen::Vector3d(1.0, 2.0, 0.5);
+  const int m = 6;
+  const VariationalBvp problem(checker, settings, uniformParameters(m));
+  const FdeLayout layout(problem);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> noise(-0.05, 0.05);
+  Eigen::MatrixXd Z(6, m);
+  for (int k = 0; k < m; ++k) {
+    const double t = static_cast<double>(k) / (m - 1);
+    Z.col(k) << 0.2 + 0.8 * t + noise(rng), 0.3 - 0.4 * t + noise(rng), 0.1 + noise(rng), 0.8, -0.4, 0.0;
+  }
+  ASSERT_GT(checker.pathDistance(problem.pathOf(Z)).lower_bound, 0.0);
+  const Eigen::MatrixXd analytic = Eigen::MatrixXd(fdeJacobian(problem, layout, Z));
+  const Eigen::VectorXd x = layout.pack(Z);
+  constexpr double h = 1e-6;
+  for (int j = 0; j < layout.unknowns(); ++j) {
+    Eigen::VectorXd plus = x, minus = x;
+    plus[j] += h;
+    minus[j] -= h;
+    const Eigen::VectorXd column =
+        (fdeResidual(problem, layout.unpack(plus, Z)) - fdeResidual(problem, layout.unpack(minus, Z))) /
+        (2 * h);
+    // The Hessian of d inside is itself a central difference (step 1e-6): allow 1e-4 relative.
+    EXPECT_LT((column - analytic.col(j)).norm(), 1e-4 * std::max(1.0, column.norm())) << "unknown " << j;
+  }
+  EXPECT_EQ(layout.unknowns(), 2 * 3 * (m - 1));  // 2N(M-1): every value but q at both ends
+  EXPECT_EQ(layout.equations(), layout.unknowns());
+  EXPECT_EQ(layout.lowerBandwidth(), 3 * 3 - 1);  // 3N - 1: the band the KINSOL plugin uses
+}
+
+/** q'' = -q, q(0) = 0, q(1) = sin 1: the solution is q = sin u, Y = cos u. */
+class HarmonicBvp final : public BoundaryValueProblem {
+ public:
+  /** \param refuse_slope_above iterates whose slope Y(0) exceeds it are refused. */
+  explicit HarmonicBvp(int points, double refuse_slope_above = 1e9)
+      : mesh_(uniformParameters(static_cast<std::size_t>(points))), refuse_above_(refuse_slope_above) {}
+  int stateSize() const override { return 2; }
+  const Eigen::VectorXd& mesh() const override { return mesh_; }
+  Eigen::VectorXd rhs(const Eigen::VectorXd& z) const override { return Eigen::Vector2d(z[1], -z[0]); }
+  Eigen::MatrixXd rhsJacobian(const Eigen::VectorXd&) const override {
+    return (Eigen::Matrix2d() << 0, 1, -1, 0).finished();
+  }
+  std::vector<int> fixedAtStart() const override { return {0}; }
+  std::vector<int> fixedAtEnd() const override { return {0}; }
+  bool admissible(const Eigen::MatrixXd& Z) const override { return Z(1, 0) <= refuse_above_; }
+  Eigen::MatrixXd initial() const {
+    Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(2, mesh_.size());
+    for (Eigen::Index k = 0; k < mesh_.size(); ++k) Z(0, k) = std::sin(1.0) * mesh_[k];  // the chord
+    return Z;
+  }
+
+ private:
+  Eigen::VectorXd mesh_;
+  double refuse_above_;
+};
+
+class EverySolver : public ::testing::TestWithParam<std::string> {
+ protected:
+  static PluginRegistry& registry() {
+    static PluginRegistry instance = [] {
+      PluginRegistry r;
+      r.loadFrom(PluginRegistry::defaultSearchPath());
+      return r;
+    }();
+    return instance;
+  }
+  BvpResult solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial) {
+    auto solver = registry().createBvpSolver(GetParam());
+    const ParameterSet parameters(registry().info(PluginKind::BvpSolver, GetParam(), "test").parameters);
+    BvpOptions options;
+    options.max_iterations = 50;
+    options.tolerance = 1e-10;
+    return solver->solve(problem, initial, options, parameters);
+  }
+};
+
+TEST_P(EverySolver, SolvesAProblemWithAKnownSolution) {
+  const HarmonicBvp problem(41);
+  const BvpResult result = solve(problem, problem.initial());
+  EXPECT_EQ(result.stopped_by, BvpStop::Converged) << result.message;
+  for (Eigen::Index k = 0; k < problem.mesh().size(); ++k) {
+    const double u = problem.mesh()[k];
+    // The midpoint rule is second order: with h = 1/40 the error is about h^2/12 ~ 5e-5.
+    EXPECT_NEAR(result.Z(0, k), std::sin(u), 2e-4);
+    EXPECT_NEAR(result.Z(1, k), std::cos(u), 2e-4);
+  }
+  EXPECT_EQ(result.Z(0, 0), 0.0);  // boundary values are never corrected
+  EXPECT_EQ(result.Z(0, 40), std::sin(1.0));
+}
+
+TEST_P(EverySolver, NeverReturnsARefusedIterate) {
+  // Refuse any iterate whose slope at u = 0 exceeds 0.9: the solution (cos 0 = 1) is out of reach.
+  const HarmonicBvp problem(21, 0.9);
+  const BvpResult result = solve(problem, problem.initial());
+  EXPECT_TRUE(problem.admissible(result.Z));
+  EXPECT_GT(result.refused_steps, 0);
+  EXPECT_NE(result.stopped_by, BvpStop::Converged);
+}
+
+INSTANTIATE_TEST_SUITE_P(Plugins, EverySolver, ::testing::Values("kinsol", "newton"));
+
+}  // namespace
+}  // namespace varplan::test
