@@ -97,3 +97,10 @@ add_test(NAME bad_input.sbl_start_in_collision COMMAND ${expect} 2 "start_in_col
   $<TARGET_FILE:varplan> plan ${bad}/start_in_collision.yaml --quiet --set plugins.seed=sbl)
 add_test(NAME sbl.no_path_is_exit_one COMMAND ${expect} 1 "no_seed: seed planner sbl found no path .milestone_limit"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/separate_components.yaml)
+if(VARPLAN_BUILD_BENCHMARKS)
+  add_executable(relaxation_benchmark benchmarks/relaxation_benchmark.cpp)
+  target_include_directories(relaxation_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(relaxation_benchmark PRIVATE
+    varplan_planar_chain_model varplan_planar_polygon_backend benchmark::benchmark)
+  add_dependencies(relaxation_benchmark varplan_plugins)
+endif()

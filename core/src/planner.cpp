@@ -130,18 +130,24 @@ void optimiseStage(const Problem& problem, const PluginRegistry& registry, const
   optimized.iterations = outcome.solver.iterations;
   optimized.converged = outcome.solver.stopped_by == BvpStop::Converged;
   optimized.stopped_by = toString(outcome.solver.stopped_by);
+  // Returned only if certified and an improvement: shorter, or safer (the functional may
+  // trade length for clearance), never longer and closer to obstacles at once.
   const bool moved = outcome.solver.iterations > 0;
   const bool certified = moved && scene.checker->pathFree(outcome.path);
-  optimized.returned_seed = !certified;
-  const Path& chosen = certified ? outcome.path : seed_path;
-  optimized.path = summarise(problem, scene, chosen, seconds);
+  const PathSummary candidate = summarise(problem, scene, certified ? outcome.path : seed_path, seconds);
+  const bool improved = certified && (candidate.path_length < result.seed->path_length ||
+                                      candidate.min_distance > result.seed->min_distance);
+  optimized.returned_seed = !improved;
+  const Path& chosen = improved ? outcome.path : seed_path;
+  optimized.path = improved ? candidate : summarise(problem, scene, seed_path, seconds);
   result.path = toProblemPath(problem, *scene.robot, chosen);
   result.status = PlanStatus::Success;  // the seed was certified before the optimiser ran
   if (!outcome.solver.message.empty()) result.message = "optimiser: " + outcome.solver.message;
-  if (!certified) {
-    result.message += std::string(result.message.empty() ? "" : "; ") +
-                      (moved ? "the optimised path failed certification; the seed is returned"
-                             : "the optimiser accepted no iterate; the seed is returned");
+  if (!improved) {
+    const char* why = !moved       ? "the optimiser accepted no iterate"
+                      : !certified ? "the optimised path failed certification"
+                                   : "the optimised path is longer and closer to obstacles than the seed";
+    result.message += std::string(result.message.empty() ? "" : "; ") + why + "; the seed is returned";
   }
   if (options.progress) {
     options.progress("optimiser: " + std::to_string(optimized.iterations) + " iterations, stopped by " +

@@ -1,0 +1,99 @@
+// Cost of the variational relaxation versus degrees of freedom and mesh points: one
+// solver iteration, and a whole optimisation, with each BVP solver plugin. The chain
+// (total reach 60) swings a quarter turn past a square whose corner its tip passes
+// 0.5 away, so the obstacle potential is active along part of the path.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "support/planar_fixtures.h"
+#include "varplan/core/path_utils.h"
+#include "varplan/core/plugin_registry.h"
+#include "varplan/core/variational.h"
+
+namespace varplan::test {
+namespace {
+
+struct SwingScene {
+  std::unique_ptr<planar_chain::PlanarChainModel> chain;
+  World world;
+  std::unique_ptr<planar_polygon::PlanarPolygonBackend> backend;
+  std::unique_ptr<PathChecker> checker;
+  Path seed;
+
+  SwingScene(int dof, int points) {
+    chain = makeChain(std::vector<double>(static_cast<std::size_t>(dof), 60.0 / dof));
+    const double corner = (60.0 + 1.0 + 0.5) / std::sqrt(2.0);  // on the 45-degree line
+    world.obstacles.push_back(square(corner, corner, 3));
+    backend = std::make_unique<planar_polygon::PlanarPolygonBackend>(*chain, world, CollisionOptions{});
+    checker = std::make_unique<PathChecker>(*chain, *backend);
+    Configuration goal = Configuration::Zero(dof);
+    goal[0] = deg(90);
+    seed = straightPath(Configuration::Zero(dof), goal, static_cast<std::size_t>(points));
+  }
+};
+
+PluginRegistry& registry() {
+  static PluginRegistry instance = [] {
+    PluginRegistry r;
+    r.loadFrom(PluginRegistry::defaultSearchPath());
+    return r;
+  }();
+  return instance;
+}
+
+void relaxation(benchmark::State& state, const std::string& solver_name, int iterations) {
+  const int dof = static_cast<int>(state.range(0));
+  const int points = static_cast<int>(state.range(1));
+  const SwingScene scene(dof, points);
+  auto solver = registry().createBvpSolver(solver_name);
+  const ParameterSet parameters(registry().info(PluginKind::BvpSolver, solver_name, "bench").parameters);
+  VariationalSettings settings;
+  settings.weights = Eigen::VectorXd::Ones(dof);
+  BvpOptions options;
+  options.max_iterations = iterations;
+  int done = 0;
+  for (auto _ : state) {
+    const OptimizationOutcome outcome =
+        optimizePath(*scene.checker, scene.seed, settings, *solver, parameters, options);
+    done = outcome.solver.iterations;
+    benchmark::DoNotOptimize(outcome.path.data());
+  }
+  state.counters["iterations"] = done;
+  state.SetComplexityN(points);
+}
+
+void BM_OneIterationKinsol(benchmark::State& state) {
+  relaxation(state, "kinsol", 1);
+}
+void BM_OneIterationNewton(benchmark::State& state) {
+  relaxation(state, "newton", 1);
+}
+void BM_FullOptimisationKinsol(benchmark::State& state) {
+  relaxation(state, "kinsol", 100);
+}
+void BM_FullOptimisationNewton(benchmark::State& state) {
+  relaxation(state, "newton", 100);
+}
+
+void versusDof(benchmark::internal::Benchmark* b) {
+  for (int dof : {2, 4, 8, 16, 32}) b->Args({dof, 100});
+  b->Unit(benchmark::kMillisecond);
+}
+void versusMesh(benchmark::internal::Benchmark* b) {
+  for (int points : {25, 50, 100, 200, 400, 800}) b->Args({8, points});
+  b->Unit(benchmark::kMillisecond)->Complexity();
+}
+
+BENCHMARK(BM_OneIterationKinsol)->Apply(versusDof)->Name("OneIteration/kinsol/dof");
+BENCHMARK(BM_OneIterationNewton)->Apply(versusDof)->Name("OneIteration/newton/dof");
+BENCHMARK(BM_OneIterationKinsol)->Apply(versusMesh)->Name("OneIteration/kinsol/mesh");
+BENCHMARK(BM_OneIterationNewton)->Apply(versusMesh)->Name("OneIteration/newton/mesh");
+BENCHMARK(BM_FullOptimisationKinsol)->Apply(versusDof)->Name("FullOptimisation/kinsol/dof");
+BENCHMARK(BM_FullOptimisationNewton)->Apply(versusDof)->Name("FullOptimisation/newton/dof");
+BENCHMARK(BM_FullOptimisationKinsol)->Apply(versusMesh)->Name("FullOptimisation/kinsol/mesh");
+
+}  // namespace
+}  // namespace varplan::test
+
+BENCHMARK_MAIN();
