@@ -64,10 +64,13 @@ bool PathChecker::segmentFree(const Configuration& a, double da, const Configura
 }
 
 ContinuousDistance PathChecker::segmentDistance(const Configuration& a, const Configuration& b) const {
+  return segmentDistance(a, distance(a), b, distance(b), std::numeric_limits<double>::infinity());
+}
+
+ContinuousDistance PathChecker::segmentDistance(const Configuration& a, double da, const Configuration& b,
+                                                double db, double known_upper) const {
   const double rate = sweepRate(a, b);
   ContinuousDistance result;
-  const double da = distance(a);
-  const double db = distance(b);
   result.evaluations = 2;
   result.upper_bound = std::min(da, db);
   result.argmin = da <= db ? a : b;
@@ -84,10 +87,13 @@ ContinuousDistance PathChecker::segmentDistance(const Configuration& a, const Co
   while (true) {
     const Interval piece = pending.top();
     const double bound = piece.lowerBound(rate);
-    const double tolerance = std::max(kAbsTolerance, kRelTolerance * std::abs(result.upper_bound));
+    // Refining only matters below the least distance known anywhere (on this segment or,
+    // for a path, elsewhere on it): stop within tolerance of that.
+    const double target = std::min(result.upper_bound, known_upper);
+    const double tolerance = std::max(kAbsTolerance, kRelTolerance * std::abs(target));
     // Done when the bound is within tolerance and, for a free segment, positive: a free
     // segment is never reported with a negative clearance.
-    const bool settled = bound >= result.upper_bound - tolerance && bound > 0.0;
+    const bool settled = bound >= target - tolerance && bound > 0.0;
     if (settled || result.evaluations >= kMaxEvaluationsPerSegment) {
       result.lower_bound = std::min(bound, result.upper_bound);
       return result;
@@ -120,10 +126,19 @@ ContinuousDistance PathChecker::pathDistance(const Path& path) const {
     return best;
   }
   best.lower_bound = best.upper_bound = std::numeric_limits<double>::infinity();
-  std::size_t evaluations = 0;
+  // Every vertex first: the least of them bounds how far any segment needs refining.
+  std::vector<double> distances(path.size());
+  double known_upper = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    distances[k] = distance(path[k]);
+    known_upper = std::min(known_upper, distances[k]);
+  }
+  std::size_t evaluations = path.size();
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    ContinuousDistance piece = segmentDistance(path[k], path[k + 1]);
-    evaluations += piece.evaluations;
+    ContinuousDistance piece =
+        segmentDistance(path[k], distances[k], path[k + 1], distances[k + 1], known_upper);
+    evaluations += piece.evaluations - 2;
+    known_upper = std::min(known_upper, piece.upper_bound);
     if (piece.lower_bound < best.lower_bound) {
       best = std::move(piece);
       best.segment = k;

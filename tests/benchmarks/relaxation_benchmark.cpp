@@ -1,10 +1,13 @@
 // Cost of the variational relaxation versus degrees of freedom and mesh points: one
 // solver iteration, and a whole optimisation, with each BVP solver plugin. The chain
-// (total reach 60) swings a quarter turn past a square whose corner its tip passes
-// 0.5 away, so the obstacle potential is active along part of the path.
+// (total reach 60) swings a quarter turn along a wavy seed that the relaxation
+// straightens; the one obstacle is far away, so every iteration does the same work
+// (distances and gradients at every midpoint, the Jacobian, the factorisation and the
+// certified admissibility check) and the times compare across sizes.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "support/planar_fixtures.h"
 #include "varplan/core/path_utils.h"
@@ -23,13 +26,16 @@ struct SwingScene {
 
   SwingScene(int dof, int points) {
     chain = makeChain(std::vector<double>(static_cast<std::size_t>(dof), 60.0 / dof));
-    const double corner = (60.0 + 1.0 + 0.5) / std::sqrt(2.0);  // on the 45-degree line
-    world.obstacles.push_back(square(corner, corner, 3));
+    world.obstacles.push_back(square(150, 150, 3));
     backend = std::make_unique<planar_polygon::PlanarPolygonBackend>(*chain, world, CollisionOptions{});
     checker = std::make_unique<PathChecker>(*chain, *backend);
     Configuration goal = Configuration::Zero(dof);
     goal[0] = deg(90);
     seed = straightPath(Configuration::Zero(dof), goal, static_cast<std::size_t>(points));
+    for (std::size_t k = 1; k + 1 < seed.size(); ++k) {
+      const double wave = std::sin(3.0 * std::numbers::pi * static_cast<double>(k) / (seed.size() - 1));
+      seed[k] += Configuration::Constant(dof, 0.3 * wave / dof);  // small bends: no self-collision
+    }
   }
 };
 

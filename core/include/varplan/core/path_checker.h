@@ -48,6 +48,10 @@ class PathChecker {
   /** \brief Least distance along the segment, certified within
    *  max(abs_tolerance, rel_tolerance * |minimum|); stops early on a collision. */
   ContinuousDistance segmentDistance(const Configuration& a, const Configuration& b) const;
+  /** \brief Same, with the end distances known, refining only to within tolerance of
+   *  `known_upper` (a distance already attained elsewhere) where that is smaller. */
+  ContinuousDistance segmentDistance(const Configuration& a, double da, const Configuration& b, double db,
+                                     double known_upper) const;
   /** \brief Least distance along the whole continuous path (every point and segment). */
   ContinuousDistance pathDistance(const Path& path) const;
   /** \brief Whether every point is within limits and the whole continuous path is free
