@@ -15,7 +15,7 @@ run_suite() {
   local dir=$1
   shift
   echo "== configure $dir ($*)"
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVARPLAN_WERROR=ON "$@" > "$dir.configure.log" \
+  cmake -S . -B "$dir" -DVARPLAN_WERROR=ON "$@" > "$dir.configure.log" \
     || { cat "$dir.configure.log"; return 1; }
   echo "== build $dir"
   cmake --build "$dir" -j"$jobs"
@@ -24,7 +24,8 @@ run_suite() {
 }
 
 mkdir -p build
-run_suite build/release -DVARPLAN_BUILD_BENCHMARKS=ON
+run_suite build/release -DCMAKE_BUILD_TYPE=Release -DVARPLAN_BUILD_BENCHMARKS=ON
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  run_suite build/sanitize -DVARPLAN_SANITIZE=ON -DVARPLAN_BUILD_BENCHMARKS=OFF
+  run_suite build/sanitize -DVARPLAN_SANITIZE=ON -DVARPLAN_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
 echo "== all tests passed (release and sanitizers)"

@@ -1,6 +1,8 @@
 // The CLI end to end, in process: the contract's result JSON and exit codes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -92,6 +94,24 @@ TEST(CliJson, NoSeedIsExitOne) {
 TEST(CliJson, UnknownSubcommandOrOptionIsExitTwo) {
   EXPECT_EQ(runCli({"frobnicate"}).code, 2);
   EXPECT_EQ(runCli({"plan", kExample, "--no-such-option"}).code, 2);
+}
+
+TEST(CliJson, SvgShowsObstaclesPathsAndPoses) {
+  const std::string svg = ::testing::TempDir() + "/plan.svg";
+  const CliRun run_result = runCli({"plan", VARPLAN_PROBLEMS_DIR "/planar/two_link_one_obstacle.yaml",
+                                    "--quiet", "--svg", svg, "--json", ::testing::TempDir() + "/plan.json"});
+  ASSERT_EQ(run_result.code, 0) << run_result.err;
+  std::ifstream file(svg);
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("<svg", 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n') > 10, true);
+  EXPECT_NE(text.find("stroke-dasharray"), std::string::npos);  // the seed's end-effector path
+  EXPECT_NE(text.find("#1a7f37"), std::string::npos);           // the returned path
+  // One obstacle, the bounds and 7 poses of 2 links.
+  std::size_t polygons = 0;
+  for (std::size_t at = text.find("<polygon"); at != std::string::npos; at = text.find("<polygon", at + 1))
+    ++polygons;
+  EXPECT_EQ(polygons, 1u + 1u + 7u * 2u);
 }
 
 TEST(CliJson, PluginsListsEachPluginWithItsFile) {

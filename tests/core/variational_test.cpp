@@ -59,10 +59,10 @@ TEST(VariationalResidual, OneJointByHand) {
   Z << 0.0, 0.005, 0.015, 0.3, 0.2, 0.4;
   const Eigen::VectorXd residual = fdeResidual(paper, Z);
   ASSERT_EQ(residual.size(), 4);
-  // First interval: no force at q = 0.0025 (d = 10.05 - 10 cos q - sin q ~ 0.0475 ... the
-  // potential is active everywhere here, so compute it exactly below).
+  // dP/dq by hand: for small q > 0 the link corner (10, -1) is nearest to the wall face, so
+  // d = 10.05 - 10 cos q - sin q and dd/dq = 10 sin q - cos q.
   auto force = [&](double q) {
-    const double d = 10.05 - 10 * std::cos(q) - std::sin(q);  // the corner (10, -1) rotated by q > 0
+    const double d = 10.05 - 10 * std::cos(q) - std::sin(q);
     const double dd = 10 * std::sin(q) - std::cos(q);
     return paperPotential(d, 1.0, 1.0, 0.1).first * dd;
   };
@@ -78,6 +78,31 @@ TEST(VariationalResidual, OneJointByHand) {
   const Eigen::VectorXd flipped = fdeResidual(penalty, Z);
   EXPECT_NEAR(flipped[3], 0.2 - 0.5 * 0.5 * force(0.01), 1e-9);
   EXPECT_NEAR(flipped[2], residual[2], 1e-15);
+}
+
+TEST(VariationalResidual, TwoJointsByHandAwayFromObstacles) {
+  // Far from the only obstacle the force vanishes (exp(-(d/d0)^2) underflows), so eq. (16)
+  // reduces to Y_k - Y_{k-1} = 0 and eq. (15) couples q and Y; W does not enter.
+  auto chain = makeChain({3, 2});
+  World world;
+  world.obstacles.push_back(square(40, 40, 1));
+  planar_polygon::PlanarPolygonBackend backend(*chain, world, {});
+  PathChecker checker(*chain, backend);
+  VariationalSettings settings;
+  settings.weights = Eigen::Vector2d(1.0, 4.0);
+  const Eigen::Vector3d mesh(0.0, 0.25, 1.0);  // uneven: h = 0.25, then 0.75
+  const VariationalBvp problem(checker, settings, mesh);
+  Eigen::MatrixXd Z(4, 3);
+  Z << 0.0, 0.1, 0.4,  //
+      0.5, 0.4, 0.2,   //
+      1.0, 1.2, 0.9,   //
+      -0.3, -0.1, 0.3;
+  const Eigen::VectorXd r = fdeResidual(problem, Z);
+  ASSERT_EQ(r.size(), 8);
+  const Eigen::VectorXd expected = (Eigen::VectorXd(8) << 0.1 - 0.25 * 1.1, 0.4 - 0.5 - 0.25 * (-0.2), 0.2,
+                                    0.2, 0.3 - 0.75 * 1.05, 0.2 - 0.4 - 0.75 * 0.1, -0.3, 0.4)
+                                       .finished();
+  EXPECT_LT((r - expected).cwiseAbs().maxCoeff(), 1e-15);
 }
 
 TEST(VariationalResidual, JacobianMatchesFiniteDifferences) {
