@@ -326,6 +326,7 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
   const double seed_seconds = secondsSince(seed_start);
   result.seed_status = toString(seed.status);
   result.seed_milestones = seed.milestones;
+  result.seed_time_s = seed_seconds;
   if (seed.status != SeedStatus::Found) {
     result.status = PlanStatus::NoSeed;
     result.message = "seed planner " + problem.plugins.seed + " found no path (" + toString(seed.status) +

@@ -92,6 +92,7 @@ struct PlanResult {
   PluginSelection plugins;  ///< effective names
   std::string seed_status;
   std::size_t seed_milestones = 0;  ///< milestones (or samples) the seed planner generated
+  double seed_time_s = 0.0;         ///< seconds the seed planner ran, found or not
   std::optional<PathSummary> seed;
   OptimizationSummary optimized;
   Path seed_path;                                    ///< problem units; first/last exactly start/goal
