@@ -53,8 +53,7 @@ class Search {
   SeedResult run() {
     add(request_.start, checker_.distance(request_.start), 0, -1);
     add(request_.goal, checker_.distance(request_.goal), 1, -1);
-    SeedResult result;
-    if (maxNorm(request_.start, request_.goal) < rho_ && tryBridge(0, 1)) return found(0, 1);
+    if (maxNorm(request_.start, request_.goal) < rho_ && tryBridge(0, 1)) return found();
     const std::int64_t expansion_budget = kExpansionsPerMilestone * max_milestones_;
     for (std::int64_t expansion = 0;; ++expansion) {
       if (request_.termination.cancelled()) return stopped(SeedStatus::Cancelled, "cancelled");
@@ -68,7 +67,7 @@ class Search {
       const int fresh = expand(tree);
       if (fresh < 0) continue;
       const auto [other, gap] = nearest(nodes_[fresh].q, 1 - tree);
-      if (gap < rho_ && tryBridge(fresh, other)) return found(fresh, other);
+      if (gap < rho_ && tryBridge(fresh, other)) return found();
     }
   }
 
@@ -215,7 +214,7 @@ class Search {
     }
   }
 
-  SeedResult found(int, int) {
+  SeedResult found() {
     SeedResult result = stopped(SeedStatus::Found, "");
     for (int k : path_) result.path.push_back(nodes_[k].q);
     result.path.front() = request_.start;
