@@ -1,5 +1,6 @@
 #include "varplan/core/planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -134,12 +135,18 @@ void optimiseStage(const Problem& problem, const PluginRegistry& registry, const
   // trade length for clearance), never longer and closer to obstacles at once.
   const bool moved = outcome.solver.iterations > 0;
   const bool certified = moved && scene.checker->pathFree(outcome.path);
-  const PathSummary candidate = summarise(problem, scene, certified ? outcome.path : seed_path, seconds);
-  const bool improved = certified && (candidate.path_length < result.seed->path_length ||
-                                      candidate.min_distance > result.seed->min_distance);
+  bool improved = false;
+  if (certified) {
+    optimized.path = summarise(problem, scene, outcome.path, seconds);
+    improved = optimized.path.path_length < result.seed->path_length ||
+               optimized.path.min_distance > result.seed->min_distance;
+  }
+  if (!improved) {
+    optimized.path = *result.seed;  // the seed's own (certified) summary
+    optimized.path.time_s = seconds;
+  }
   optimized.returned_seed = !improved;
   const Path& chosen = improved ? outcome.path : seed_path;
-  optimized.path = improved ? candidate : summarise(problem, scene, seed_path, seconds);
   result.path = toProblemPath(problem, *scene.robot, chosen);
   result.status = PlanStatus::Success;  // the seed was certified before the optimiser ran
   if (!outcome.solver.message.empty()) result.message = "optimiser: " + outcome.solver.message;
@@ -335,7 +342,9 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
   }
   result.seed = summarise(problem, scene, seed.path, seed_seconds);
   result.seed_path = toProblemPath(problem, *scene.robot, seed.path);
-  if (!(result.seed->min_distance > 0.0) || !scene.checker->pathFree(seed.path)) {
+  if (!(result.seed->min_distance > 0.0) ||
+      !std::all_of(seed.path.begin(), seed.path.end(),
+                   [&scene](const Configuration& q) { return scene.robot->withinLimits(q); })) {
     result.status = PlanStatus::NoSeed;
     result.message = "seed planner " + problem.plugins.seed + " returned a path that is not certified free";
     return result;

@@ -46,7 +46,8 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
     out["seed"] = summaryJson(*result.seed);
     out["seed"]["milestones"] = result.seed_milestones;
   } else if (!result.seed_status.empty()) {
-    out["seed"] = {{"milestones", result.seed_milestones}, {"time_s", result.seed_time_s}};  // no path: effort only
+    out["seed"] = {{"milestones", result.seed_milestones},
+                   {"time_s", result.seed_time_s}};  // no path: effort only
   }
   if (result.optimized.ran) {
     nlohmann::json optimized = summaryJson(result.optimized.path);
