@@ -71,3 +71,45 @@ INSTANTIATE_TEST_SUITE_P(Planar, BundledProblem, ::testing::ValuesIn(bundledProb
 
 }  // namespace
 }  // namespace varplan::test
+
+namespace varplan::test {
+namespace {
+
+/** A small, pinned version of the paper reproduction (tools/reproduce-paper): seed 1 of
+ *  the 2- and 6-DOF cases. Thresholds sit between the measured values and the paper's so
+ *  that a regression in path quality fails: measured 2-DOF/1 ratio 1.00 (the seed is
+ *  returned: the optimised path was longer at the same clearance), 2-DOF/6 0.89 with
+ *  clearance 0.029, 6-DOF 0.29 (939 -> 271 deg) with clearance 0.82. */
+struct PinnedCase {
+  const char* file;
+  double max_ratio;      ///< optimised / seed path length
+  double min_clearance;  ///< of the returned path
+};
+
+class PaperReproduction : public ::testing::TestWithParam<PinnedCase> {};
+
+void PrintTo(const PinnedCase& pinned, std::ostream* os) {
+  *os << pinned.file;
+}
+
+TEST_P(PaperReproduction, KeepsItsMeasuredQuality) {
+  PluginRegistry registry;
+  registry.loadFrom(PluginRegistry::defaultSearchPath());
+  const Problem problem = loadProblem(std::string(VARPLAN_PROBLEMS_DIR "/planar/") + GetParam().file);
+  const PlanResult result = plan(problem, registry);
+  ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
+  ASSERT_TRUE(result.optimized.ran);
+  EXPECT_LE(result.optimized.path.path_length / result.seed->path_length, GetParam().max_ratio);
+  EXPECT_GE(result.optimized.path.min_distance, GetParam().min_clearance);
+  // The admissibility floor: min(seed clearance, peak-force distance d0/sqrt(2) = 0.0707) less
+  // 1e-4; both clearances are certified lower bounds within 1e-4 of the truth, hence 2e-4.
+  EXPECT_GE(result.optimized.path.min_distance, std::min(result.seed->min_distance, 0.0707) - 2e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Pinned, PaperReproduction,
+                         ::testing::Values(PinnedCase{"two_link_one_obstacle.yaml", 1.0, 0.02},
+                                           PinnedCase{"two_link_six_obstacles.yaml", 0.95, 0.02},
+                                           PinnedCase{"six_link_five_obstacles.yaml", 0.40, 0.5}));
+
+}  // namespace
+}  // namespace varplan::test

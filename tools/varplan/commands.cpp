@@ -20,7 +20,40 @@ struct PlanArguments {
   std::vector<std::string> sets;
   double max_step = 0.0;
   bool quiet = false;
+  bool history = false;  ///< add optimized.history: the path after accepted iterations
+  bool profile = false;  ///< add the clearance at every point of path and seed_path
 };
+
+constexpr std::size_t kMaxHistoryPaths = 25;  // enough to draw the stepwise change
+
+/** Evenly spaced entries of the iteration history, the last one always included. */
+std::vector<Path> thinned(const std::vector<Path>& history) {
+  if (history.size() <= kMaxHistoryPaths) return history;
+  std::vector<Path> out;
+  for (std::size_t k = 0; k < kMaxHistoryPaths; ++k) {
+    out.push_back(history[(history.size() - 1) * k / (kMaxHistoryPaths - 1)]);
+  }
+  return out;
+}
+
+std::vector<double> clearances(const Problem& problem, const Scene& scene, const Path& path) {
+  std::vector<double> out;
+  for (const Configuration& q : path) {
+    const std::vector<double> values(q.data(), q.data() + q.size());
+    out.push_back(scene.backend->distance(toInternal(problem, *scene.robot, values, "path")).distance);
+  }
+  return out;
+}
+
+nlohmann::json pathsJson(const std::vector<Path>& paths) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Path& path : paths) {
+    nlohmann::json one = nlohmann::json::array();
+    for (const Configuration& q : path) one.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+    out.push_back(one);
+  }
+  return out;
+}
 
 PluginRegistry loadRegistry() {
   PluginRegistry registry;
@@ -49,13 +82,33 @@ int runPlan(const PlanArguments& args, std::ostream& out, std::ostream& err) {
     PlanOptions options;
     if (!args.quiet)
       options.progress = [&err](const std::string& message) { err << "varplan: " << message << '\n'; };
+    std::vector<Path> history;
+    if (args.history) options.on_iterate = [&history](int, const Path& path) { history.push_back(path); };
     PlanResult result = plan(problem, registry, options);
     if (args.max_step > 0.0 && !result.path.empty()) result.path = densifyPath(result.path, args.max_step);
-    if (!args.svg.empty() && !result.path.empty()) {
+    nlohmann::json document = resultJson(problem, result);
+    if ((!args.svg.empty() || args.profile || args.history) && !result.path.empty()) {
       const Scene scene = buildScene(problem, registry);
-      writeFile(args.svg, planSvg(problem, scene, result), "--svg");
+      if (!args.svg.empty()) writeFile(args.svg, planSvg(problem, scene, result), "--svg");
+      if (args.profile) {
+        document["path_clearance"] = clearances(problem, scene, result.path);
+        document["seed_path_clearance"] = clearances(problem, scene, result.seed_path);
+      }
+      if (args.history && document["optimized"].is_object()) {
+        std::vector<Path> converted;
+        for (const Path& path : thinned(history)) {
+          Path units;
+          for (const Configuration& q : path) {
+            const std::vector<double> values = toProblemUnits(problem, *scene.robot, q);
+            units.push_back(
+                Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
+          }
+          converted.push_back(units);
+        }
+        document["optimized"]["history"] = pathsJson(converted);
+      }
     }
-    emit(resultJson(problem, result), args.json, out);
+    emit(document, args.json, out);
     if (!args.quiet)
       err << "varplan: " << toString(result.status) << (result.message.empty() ? "" : ": " + result.message)
           << '\n';
@@ -159,6 +212,10 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   plan_cmd->add_option("--max-step", plan_args.max_step,
                        "densify the path: no joint moves more than this (angle_unit)");
   plan_cmd->add_flag("--quiet", plan_args.quiet, "no progress messages on stderr");
+  plan_cmd->add_flag("--history", plan_args.history,
+                     "add optimized.history: the path after accepted relaxation iterations (at most 25)");
+  plan_cmd->add_flag("--profile", plan_args.profile,
+                     "add path_clearance and seed_path_clearance: the distance at every path point");
 
   std::string check_file;
   std::vector<std::string> check_sets;
