@@ -11,6 +11,11 @@ packages=(
   libsundials-dev
 )
 
+# --figures: also what tools/reproduce-paper needs to draw (not needed to build or test).
+if [ "${1:-}" = "--figures" ]; then
+  packages+=(python3-matplotlib python3-yaml)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
