@@ -154,7 +154,7 @@ class KinsolSolver final : public BvpSolver {
                           linear == "band");
     BvpOptions limited = options;
     if (parameters.getDouble("time_limit") > 0.0)
-      limited.termination = Termination(parameters.getDouble("time_limit"));
+      limited.termination = options.termination.withDeadline(parameters.getDouble("time_limit"));
     return relax(problem, initial, limited,
                  [&session](const RelaxationState& state) { return session.step(state); });
   }

@@ -26,7 +26,7 @@ class NewtonSolver final : public BvpSolver {
     if (max_halvings < 0) throw InputError(parameters.where("max_halvings"), "max_halvings must be >= 0");
     BvpOptions limited = options;
     if (parameters.getDouble("time_limit") > 0.0)
-      limited.termination = Termination(parameters.getDouble("time_limit"));
+      limited.termination = options.termination.withDeadline(parameters.getDouble("time_limit"));
     return relax(problem, initial, limited, [max_halvings](const RelaxationState& state) {
       ProposedStep step;
       const Eigen::SparseMatrix<double> scaled = state.row_scale.asDiagonal() * state.jacobian;

@@ -182,9 +182,11 @@ class EverySolver : public ::testing::TestWithParam<std::string> {
     }();
     return instance;
   }
-  BvpResult solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial) {
+  BvpResult solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
+                  double time_limit = 0.0) {
     auto solver = registry().createBvpSolver(GetParam());
-    const ParameterSet parameters(registry().info(PluginKind::BvpSolver, GetParam(), "test").parameters);
+    ParameterSet parameters(registry().info(PluginKind::BvpSolver, GetParam(), "test").parameters);
+    parameters.set("time_limit", time_limit, "test");
     BvpOptions options;
     options.max_iterations = 50;
     options.tolerance = 1e-10;
@@ -213,6 +215,13 @@ TEST_P(EverySolver, NeverReturnsARefusedIterate) {
   EXPECT_TRUE(problem.admissible(result.Z));
   EXPECT_GT(result.refused_steps, 0);
   EXPECT_NE(result.stopped_by, BvpStop::Converged);
+}
+
+TEST_P(EverySolver, StopsAtItsTimeLimit) {
+  const HarmonicBvp problem(41);
+  const BvpResult result = solve(problem, problem.initial(), 1e-9);  // already past when checked
+  EXPECT_EQ(result.stopped_by, BvpStop::TimeLimit);
+  EXPECT_EQ(result.iterations, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Plugins, EverySolver, ::testing::Values("kinsol", "newton"));

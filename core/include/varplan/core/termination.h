@@ -27,6 +27,9 @@ class Termination {
   /** \param seconds time allowed from now; <= 0 or infinity: no deadline. */
   explicit Termination(double seconds, const CancelToken* token = nullptr);
 
+  /** \brief The same cancel token with a deadline `seconds` from now (<= 0: none). */
+  Termination withDeadline(double seconds) const { return Termination(seconds, token_); }
+
   bool timedOut() const { return has_deadline_ && Clock::now() >= deadline_; }
   bool cancelled() const { return token_ != nullptr && token_->cancelled(); }
   bool shouldStop() const { return cancelled() || timedOut(); }
