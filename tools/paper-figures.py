@@ -111,6 +111,11 @@ def dense_collision(chain, world, path, scale, step_deg=0.05):
     return None
 
 
+def save(fig, out, filename):
+    fig.savefig(os.path.join(out, filename), dpi=90, bbox_inches="tight")
+    plt.close(fig)
+
+
 def draw_world(ax, world):
     for poly in world.get("polygons", []):
         ax.fill(*zip(*poly), color="0.55", zorder=1)
@@ -132,8 +137,7 @@ def figures(name, result, chain, world, scale, out):
     ax.plot(*zip(*[tip(chain, q, scale) for q in path]), color="tab:green", lw=2, label="optimised")
     ax.set_title(f"{name}: end-effector paths")
     ax.legend(loc="lower left", fontsize=8)
-    fig.savefig(os.path.join(out, f"{name}_workspace.png"), dpi=90, bbox_inches="tight")
-    plt.close(fig)
+    save(fig, out, f"{name}_workspace.png")
 
     fig, ax = plt.subplots(figsize=(6, 3.5))
     ax.plot([k / (len(seed) - 1) for k in range(len(seed))], result["seed_path_clearance"], "--", color="tab:red",
@@ -144,8 +148,7 @@ def figures(name, result, chain, world, scale, out):
     ax.set_ylabel("least distance")
     ax.set_title(f"{name}: clearance along the path (at path points)")
     ax.legend(fontsize=8)
-    fig.savefig(os.path.join(out, f"{name}_clearance.png"), dpi=90, bbox_inches="tight")
-    plt.close(fig)
+    save(fig, out, f"{name}_clearance.png")
 
     history = (result.get("optimized") or {}).get("history") or []
     fig, ax = plt.subplots(figsize=(6, 6))
@@ -155,8 +158,7 @@ def figures(name, result, chain, world, scale, out):
     for k, step in enumerate(history):
         ax.plot(*zip(*[tip(chain, q, scale) for q in step]), color=cmap(k / max(1, len(history) - 1)), lw=1)
     ax.set_title(f"{name}: end-effector path over {len(history)} recorded iterations")
-    fig.savefig(os.path.join(out, f"{name}_steps.png"), dpi=90, bbox_inches="tight")
-    plt.close(fig)
+    save(fig, out, f"{name}_steps.png")
 
     if len(chain["link_lengths"]) == 2:
         limits = chain.get("joint_limits", [[-180, 180], [-180, 180]])
@@ -174,8 +176,7 @@ def figures(name, result, chain, world, scale, out):
         ax.set_ylabel("q2 (deg)")
         ax.set_title(f"{name}: C-space (grey: C-obstacles, {n}x{n} grid)")
         ax.legend(fontsize=8)
-        fig.savefig(os.path.join(out, f"{name}_cspace.png"), dpi=90, bbox_inches="tight")
-        plt.close(fig)
+        save(fig, out, f"{name}_cspace.png")
 
     frames = [path[(len(path) - 1) * k // 59] for k in range(60)]
     xs = [p[0] for poly in world.get("polygons", []) for p in poly]

@@ -33,23 +33,6 @@ std::string formatDouble(double value) {
   return out.str();
 }
 
-Path toProblemPath(const Problem& problem, const RobotModel& robot, const Path& path) {
-  Path out;
-  out.reserve(path.size());
-  for (const Configuration& q : path) {
-    const std::vector<double> values = toProblemUnits(problem, robot, q);
-    out.push_back(Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
-  }
-  // The contract: the path begins and ends exactly at the values of the problem file.
-  if (!out.empty()) {
-    out.front() = Eigen::Map<const Eigen::VectorXd>(problem.start.data(),
-                                                    static_cast<Eigen::Index>(problem.start.size()));
-    out.back() = Eigen::Map<const Eigen::VectorXd>(problem.goal.data(),
-                                                   static_cast<Eigen::Index>(problem.goal.size()));
-  }
-  return out;
-}
-
 PathSummary summarise(const Problem& problem, const Scene& scene, const Path& internal, double seconds) {
   PathSummary summary;
   summary.path_length = pathLength(toProblemPath(problem, *scene.robot, internal));
@@ -220,6 +203,23 @@ std::vector<double> toProblemUnits(const Problem& problem, const RobotModel& rob
   std::vector<double> out(static_cast<std::size_t>(q.size()));
   for (int j = 0; j < robot.dof(); ++j) {
     out[j] = robot.jointKind(j) == JointKind::Revolute ? q[j] * angleScale(problem) : q[j];
+  }
+  return out;
+}
+
+Path toProblemPath(const Problem& problem, const RobotModel& robot, const Path& path) {
+  Path out;
+  out.reserve(path.size());
+  for (const Configuration& q : path) {
+    const std::vector<double> values = toProblemUnits(problem, robot, q);
+    out.push_back(Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
+  }
+  // The contract: the path begins and ends exactly at the values of the problem file.
+  if (!out.empty()) {
+    out.front() = Eigen::Map<const Eigen::VectorXd>(problem.start.data(),
+                                                    static_cast<Eigen::Index>(problem.start.size()));
+    out.back() = Eigen::Map<const Eigen::VectorXd>(problem.goal.data(),
+                                                   static_cast<Eigen::Index>(problem.goal.size()));
   }
   return out;
 }

@@ -45,16 +45,6 @@ std::vector<double> clearances(const Problem& problem, const Scene& scene, const
   return out;
 }
 
-nlohmann::json pathsJson(const std::vector<Path>& paths) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Path& path : paths) {
-    nlohmann::json one = nlohmann::json::array();
-    for (const Configuration& q : path) one.push_back(std::vector<double>(q.data(), q.data() + q.size()));
-    out.push_back(one);
-  }
-  return out;
-}
-
 PluginRegistry loadRegistry() {
   PluginRegistry registry;
   registry.loadFrom(PluginRegistry::defaultSearchPath());
@@ -95,17 +85,10 @@ int runPlan(const PlanArguments& args, std::ostream& out, std::ostream& err) {
         document["seed_path_clearance"] = clearances(problem, scene, result.seed_path);
       }
       if (args.history && document["optimized"].is_object()) {
-        std::vector<Path> converted;
-        for (const Path& path : thinned(history)) {
-          Path units;
-          for (const Configuration& q : path) {
-            const std::vector<double> values = toProblemUnits(problem, *scene.robot, q);
-            units.push_back(
-                Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
-          }
-          converted.push_back(units);
-        }
-        document["optimized"]["history"] = pathsJson(converted);
+        nlohmann::json paths = nlohmann::json::array();
+        for (const Path& path : thinned(history))
+          paths.push_back(pathJson(toProblemPath(problem, *scene.robot, path)));
+        document["optimized"]["history"] = paths;
       }
     }
     emit(document, args.json, out);

@@ -10,12 +10,6 @@ nlohmann::json number(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
-nlohmann::json pathJson(const Path& path) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Configuration& q : path) out.push_back(std::vector<double>(q.data(), q.data() + q.size()));
-  return out;
-}
-
 nlohmann::json summaryJson(const PathSummary& summary) {
   return {{"path_length", number(summary.path_length)},
           {"min_distance", number(summary.min_distance)},
@@ -28,6 +22,12 @@ nlohmann::json parameterJson(const ParameterValue& value) {
 }
 
 }  // namespace
+
+nlohmann::json pathJson(const Path& path) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Configuration& q : path) out.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+  return out;
+}
 
 nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
   nlohmann::json out;

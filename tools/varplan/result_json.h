@@ -6,6 +6,9 @@
 
 namespace varplan::cli {
 
+/** \brief A path as a JSON list of configurations. */
+nlohmann::json pathJson(const Path& path);
+
 /** \brief The result document for a finished plan. */
 nlohmann::json resultJson(const Problem& problem, const PlanResult& result);
 

@@ -44,6 +44,10 @@ Configuration toInternal(const Problem& problem, const RobotModel& robot, const 
 /** \brief Internal configuration to the problem's angle unit. */
 std::vector<double> toProblemUnits(const Problem& problem, const RobotModel& robot, const Configuration& q);
 
+/** \brief A path in internal units to the problem's units, its first and last points
+ *  copied verbatim from the problem's start and goal (the contract). */
+Path toProblemPath(const Problem& problem, const RobotModel& robot, const Path& path);
+
 /** \brief Clearance and validity of one end configuration. */
 struct EndpointReport {
   std::string name;  ///< "start" or "goal"
