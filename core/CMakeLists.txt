@@ -1,5 +1,7 @@
 add_library(varplan_core SHARED
   src/boundary_value_problem.cpp
+  src/bounding_box.cpp
+  src/closest_pair_search.cpp
   src/collision_backend.cpp
   src/errors.cpp
   src/finite_difference_equations.cpp
@@ -7,6 +9,8 @@ add_library(varplan_core SHARED
   src/path_checker.cpp
   src/path_utils.cpp
   src/parameters.cpp
+  src/part_backend.cpp
+  src/planar_extrusion.cpp
   src/planar_geometry.cpp
   src/planner.cpp
   src/plugin_parameters.cpp

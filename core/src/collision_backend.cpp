@@ -32,6 +32,10 @@ bool CollisionBackend::inCollision(const Configuration& q) const {
   return doInCollision(robot_.linkPoses(q));
 }
 
+std::string CollisionBackend::approximationOf(const Shape&) const {
+  return "";
+}
+
 bool CollisionBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const {
   return doDistance(link_poses).distance <= 0.0;
 }

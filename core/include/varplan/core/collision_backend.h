@@ -62,6 +62,9 @@ class CollisionBackend {
   const CollisionOptions& options() const { return options_; }
   /** \brief Short name of the backend ("planar_polygon", ...). */
   virtual std::string name() const = 0;
+  /** \brief How this backend models a shape when not exactly ("convex hull of the mesh");
+   *  empty when exact. */
+  virtual std::string approximationOf(const Shape& shape) const;
 
  protected:
   CollisionBackend(const RobotModel& robot, World world, CollisionOptions options);

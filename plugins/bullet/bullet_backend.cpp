@@ -1,0 +1,126 @@
+#include "bullet_backend.h"
+
+#include <BulletCollision/CollisionShapes/btCapsuleShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+
+#include <cmath>
+
+#include "mesh_loader.h"
+
+namespace varplan::bullet_backend {
+namespace {
+
+// Margins relative to a solid's size: large enough for EPA, and compensated exactly
+// (hulls) or bounded (cylinders).
+constexpr double kHullMarginFraction = 1e-3;
+constexpr double kCylinderMarginFraction = 1e-4;
+
+btVector3 toBullet(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+Eigen::Vector3d toEigen(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+btTransform toBullet(const Eigen::Isometry3d& pose) {
+  const Eigen::Matrix3d& r = pose.linear();
+  btMatrix3x3 basis(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2));
+  return btTransform(basis, toBullet(pose.translation()));
+}
+
+std::unique_ptr<btConvexHullShape> hull(const std::vector<Eigen::Vector3d>& points, Aabb& box,
+                                        double& margin) {
+  auto shape = std::make_unique<btConvexHullShape>();
+  for (const Eigen::Vector3d& p : points) {
+    shape->addPoint(toBullet(p), false);
+    box.extend(p);
+  }
+  shape->recalcLocalAabb();
+  shape->optimizeConvexHull();
+  margin = kHullMarginFraction * std::max((box.hi - box.lo).minCoeff(), 1e-9);
+  shape->setMargin(margin);
+  return shape;
+}
+
+}  // namespace
+
+BulletBackend::BulletBackend(const RobotModel& robot, const World& world, const CollisionOptions& options)
+    : PartBackend(robot, world, options) {
+  buildParts();
+}
+
+BulletBackend::~BulletBackend() = default;
+
+std::string BulletBackend::approximationOf(const Shape& shape) const {
+  return std::holds_alternative<Mesh>(shape) ? "convex hull of the mesh" : "";
+}
+
+Aabb BulletBackend::addGeometry(const SolidShape& shape) {
+  Aabb box;
+  Solid solid;
+  if (const auto* b = std::get_if<Box>(&shape)) {
+    std::vector<Eigen::Vector3d> corners;
+    for (int i = 0; i < 8; ++i) {
+      corners.push_back(0.5 * Eigen::Vector3d((i & 1 ? 1 : -1) * b->size.x(), (i & 2 ? 1 : -1) * b->size.y(),
+                                              (i & 4 ? 1 : -1) * b->size.z()));
+    }
+    solid.shape = hull(corners, box, solid.outset);
+  } else if (const auto* s = std::get_if<Sphere>(&shape)) {
+    solid.shape = std::make_unique<btSphereShape>(s->radius);
+    box = *primitiveBounds(*s);
+  } else if (const auto* c = std::get_if<Cylinder>(&shape)) {
+    auto cylinder = std::make_unique<btCylinderShapeZ>(btVector3(c->radius, c->radius, 0.5 * c->length));
+    const double margin = kCylinderMarginFraction * std::min(c->radius, 0.5 * c->length);
+    cylinder->setMargin(margin);
+    solid.overstate = (std::sqrt(2.0) - 1.0) * margin;
+    solid.shape = std::move(cylinder);
+    box = *primitiveBounds(*c);
+  } else if (const auto* c = std::get_if<Capsule>(&shape)) {
+    solid.shape = std::make_unique<btCapsuleShapeZ>(c->radius, c->length);
+    box = *primitiveBounds(*c);
+  } else if (const auto* m = std::get_if<Mesh>(&shape)) {
+    solid.shape = hull(mesh::loadMesh(m->file, m->scale)->vertices, box, solid.outset);
+  } else {
+    solid.shape = hull(std::get<ConvexPrism>(shape).vertices, box, solid.outset);
+  }
+  solids_.push_back(std::move(solid));
+  return box;
+}
+
+PairDistance BulletBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                                         const Eigen::Isometry3d& pose_b) const {
+  const Solid& a = solids_[std::size_t(geometry_a)];
+  const Solid& b = solids_[std::size_t(geometry_b)];
+  btVoronoiSimplexSolver simplex;
+  btGjkEpaPenetrationDepthSolver depth_solver;
+  btGjkPairDetector detector(a.shape.get(), b.shape.get(), &simplex, &depth_solver);
+  btGjkPairDetector::ClosestPointInput input;
+  input.m_transformA = toBullet(pose_a);
+  input.m_transformB = toBullet(pose_b);
+  btPointCollector collector;
+  detector.getClosestPoints(input, collector, nullptr);
+  PairDistance out;
+  if (!collector.m_hasResult) {
+    // GJK and EPA both gave up: deep or degenerate overlap, depth unknown.
+    out.depth_known = false;
+    out.point_a = pose_a.translation();
+    out.point_b = pose_b.translation();
+    return out;
+  }
+  // Bullet: normal on B pointing to A, point on B; A's point lies `distance` along it.
+  const Eigen::Vector3d normal = toEigen(collector.m_normalOnBInWorld);
+  const Eigen::Vector3d on_b = toEigen(collector.m_pointInWorld);
+  const Eigen::Vector3d on_a = on_b + collector.m_distance * normal;
+  out.distance = collector.m_distance + a.outset + b.outset - a.overstate - b.overstate;
+  out.point_a = on_a - a.outset * normal;
+  out.point_b = on_b + b.outset * normal;
+  out.normal = normal;
+  return out;
+}
+
+}  // namespace varplan::bullet_backend

@@ -1,0 +1,43 @@
+#pragma once
+/** \file
+ * \brief Collision backend on Bullet 3.24 (double precision): GJK-EPA pair queries.
+ */
+#include <memory>
+#include <vector>
+
+#include "varplan/core/part_backend.h"
+
+class btConvexShape;
+
+namespace varplan::bullet_backend {
+
+/** \brief Distances by btGjkPairDetector (GJK when separated, EPA depth when overlapping).
+ *
+ * Boxes, convex prisms and meshes are btConvexHullShapes with a small margin outside
+ * the hull, added back to the distance, so a hull's distance is exact. A mesh is
+ * replaced by its convex hull: an approximation never farther than the mesh (so never
+ * unsafe), reported by approximationOf(). Spheres and capsules are exact (their radius
+ * is Bullet's margin). Cylinders have Bullet's edges rounded by their margin, which can
+ * overstate a distance by at most 0.42 margin; that bound is subtracted. */
+class BulletBackend final : public PartBackend {
+ public:
+  BulletBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);
+  ~BulletBackend() override;
+  std::string name() const override { return "bullet"; }
+  std::string approximationOf(const Shape& shape) const override;
+
+ protected:
+  Aabb addGeometry(const SolidShape& shape) override;
+  PairDistance pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                            const Eigen::Isometry3d& pose_b) const override;
+
+ private:
+  struct Solid {
+    std::unique_ptr<btConvexShape> shape;
+    double outset = 0.0;     ///< how far Bullet's solid extends beyond the true one
+    double overstate = 0.0;  ///< largest amount by which Bullet's distance can exceed the true one
+  };
+  std::vector<Solid> solids_;
+};
+
+}  // namespace varplan::bullet_backend

@@ -1,0 +1,7 @@
+find_package(fcl 0.7 REQUIRED)
+
+add_library(varplan_fcl_backend STATIC fcl_backend.cpp)
+target_include_directories(varplan_fcl_backend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(varplan_fcl_backend PUBLIC varplan_core PRIVATE fcl varplan_mesh_loader)
+set_target_properties(varplan_fcl_backend PROPERTIES CXX_VISIBILITY_PRESET hidden)
+varplan_add_plugin(fcl SOURCES fcl_plugin.cpp LIBRARIES varplan_fcl_backend)

@@ -1,0 +1,128 @@
+#include "fcl_backend.h"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include "mesh_loader.h"
+
+namespace varplan::fcl_backend {
+namespace {
+
+using Geometry = std::shared_ptr<fcl::CollisionGeometry<double>>;
+
+Geometry triangleModel(const std::vector<Eigen::Vector3d>& vertices,
+                       const std::vector<std::array<int, 3>>& triangles) {
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Triangle> faces;
+  faces.reserve(triangles.size());
+  for (const auto& t : triangles) faces.emplace_back(t[0], t[1], t[2]);
+  model->beginModel();
+  model->addSubModel(vertices, faces);
+  model->endModel();
+  return model;
+}
+
+Geometry convexModel(const ConvexPrism& prism) {
+  auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(prism.vertices);
+  auto faces = std::make_shared<std::vector<int>>();
+  for (const auto& t : prism.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(prism.triangles.size()), faces);
+}
+
+}  // namespace
+
+FclBackend::FclBackend(const RobotModel& robot, const World& world, const CollisionOptions& options)
+    : PartBackend(robot, world, options) {
+  buildParts();
+}
+
+FclBackend::~FclBackend() = default;
+
+Aabb FclBackend::addGeometry(const SolidShape& shape) {
+  Aabb box;
+  Geometry geometry;
+  bool mesh = false;
+  if (const auto* b = std::get_if<Box>(&shape)) {
+    geometry = std::make_shared<fcl::Boxd>(b->size);
+  } else if (const auto* s = std::get_if<Sphere>(&shape)) {
+    geometry = std::make_shared<fcl::Sphered>(s->radius);
+  } else if (const auto* c = std::get_if<Cylinder>(&shape)) {
+    geometry = std::make_shared<fcl::Cylinderd>(c->radius, c->length);
+  } else if (const auto* c = std::get_if<Capsule>(&shape)) {
+    geometry = std::make_shared<fcl::Capsuled>(c->radius, c->length);
+  } else if (const auto* m = std::get_if<Mesh>(&shape)) {
+    const auto triangles = mesh::loadMesh(m->file, m->scale);
+    geometry = triangleModel(triangles->vertices, triangles->triangles);
+    for (const Eigen::Vector3d& v : triangles->vertices) box.extend(v);
+    mesh = true;
+  } else {
+    const auto& prism = std::get<ConvexPrism>(shape);
+    geometry = convexModel(prism);
+    for (const Eigen::Vector3d& v : prism.vertices) box.extend(v);
+  }
+  if (!mesh && !std::holds_alternative<ConvexPrism>(shape)) {
+    std::visit(
+        [&box](const auto& s) {
+          using T = std::decay_t<decltype(s)>;
+          if constexpr (!std::is_same_v<T, ConvexPrism>) box = *primitiveBounds(Shape{s});
+        },
+        shape);
+  }
+  geometries_.push_back(std::move(geometry));
+  is_mesh_.push_back(mesh);
+  return box;
+}
+
+PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                                      const Eigen::Isometry3d& pose_b) const {
+  const auto* a = geometries_[std::size_t(geometry_a)].get();
+  const auto* b = geometries_[std::size_t(geometry_b)].get();
+  PairDistance out;
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  fcl::DistanceResultd result;
+  fcl::distance(a, pose_a, b, pose_b, request, result);
+  if (result.min_distance > 0.0) {
+    out.distance = result.min_distance;
+    out.point_a = result.nearest_points[0];
+    out.point_b = result.nearest_points[1];
+    const Eigen::Vector3d gap = out.point_a - out.point_b;
+    if (gap.norm() > 0.0) out.normal = gap.normalized();
+    return out;
+  }
+  if (!is_mesh_[std::size_t(geometry_a)] && !is_mesh_[std::size_t(geometry_b)]) {
+    // Overlap of convex solids: libccd's signed distance knows the depth.
+    fcl::DistanceRequestd signed_request;
+    signed_request.enable_nearest_points = true;
+    signed_request.enable_signed_distance = true;
+    signed_request.gjk_solver_type = fcl::GST_LIBCCD;
+    fcl::DistanceResultd signed_result;
+    fcl::distance(a, pose_a, b, pose_b, signed_request, signed_result);
+    out.distance = std::min(signed_result.min_distance, 0.0);
+    out.point_a = signed_result.nearest_points[0];
+    out.point_b = signed_result.nearest_points[1];
+    const Eigen::Vector3d out_of_overlap = out.point_b - out.point_a;
+    if (out_of_overlap.norm() > 0.0) out.normal = out_of_overlap.normalized();
+    return out;
+  }
+  // A mesh overlaps: FCL 0.7 has no depth for BVH pairs; report the contact.
+  out.distance = 0.0;
+  out.depth_known = false;
+  fcl::CollisionRequestd contact_request(1, true);
+  fcl::CollisionResultd contact_result;
+  fcl::collide(a, pose_a, b, pose_b, contact_request, contact_result);
+  if (contact_result.numContacts() > 0) {
+    out.point_a = out.point_b = contact_result.getContact(0).pos;
+  }
+  return out;
+}
+
+}  // namespace varplan::fcl_backend

@@ -1,0 +1,65 @@
+#include "mesh_loader.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <tuple>
+
+namespace varplan::mesh {
+namespace {
+
+void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+             const Eigen::Vector3d& scale, TriangleMesh& out) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    const int offset = static_cast<int>(out.vertices.size());
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      out.vertices.emplace_back(scale.x() * p.x, scale.y() * p.y, scale.z() * p.z);
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      out.triangles.push_back(
+          {offset + int(face.mIndices[0]), offset + int(face.mIndices[1]), offset + int(face.mIndices[2])});
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, scale, out);
+}
+
+std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
+  if (!std::filesystem::exists(file)) throw std::runtime_error("mesh file not found: " + file.string());
+  Assimp::Importer importer;
+  const aiScene* scene =
+      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throw std::runtime_error("cannot read mesh " + file.string() + ": " + importer.GetErrorString());
+  }
+  auto mesh = std::make_shared<TriangleMesh>();
+  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, *mesh);
+  if (mesh->triangles.empty()) throw std::runtime_error("mesh " + file.string() + " has no triangles");
+  return mesh;
+}
+
+}  // namespace
+
+std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& file,
+                                             const Eigen::Vector3d& scale) {
+  using Key = std::tuple<std::string, double, double, double>;
+  static std::mutex mutex;
+  static std::map<Key, std::shared_ptr<const TriangleMesh>> cache;
+  const Key key{std::filesystem::absolute(file).lexically_normal().string(), scale.x(), scale.y(), scale.z()};
+  std::lock_guard lock(mutex);
+  auto found = cache.find(key);
+  if (found != cache.end()) return found->second;
+  auto mesh = read(file, scale);
+  cache.emplace(key, mesh);
+  return mesh;
+}
+
+}  // namespace varplan::mesh

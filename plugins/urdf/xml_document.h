@@ -1,0 +1,30 @@
+#pragma once
+/** \file
+ * \brief An XML file read with TinyXML for what urdfdom does not give: line numbers.
+ */
+#include <tinyxml.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace varplan::urdf {
+
+/** \brief A parsed XML file; InputError "file:line:column" on a syntax error. */
+class XmlDocument {
+ public:
+  XmlDocument(const std::filesystem::path& file, const std::string& text);
+  const TiXmlElement* root() const { return document_.RootElement(); }
+  /** \brief "file:line" of an element. */
+  std::string where(const TiXmlNode* node) const;
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+  TiXmlDocument document_;
+};
+
+/** \brief The text of a file; InputError naming it when it cannot be read. */
+std::string readTextFile(const std::filesystem::path& file);
+
+}  // namespace varplan::urdf
