@@ -1,4 +1,5 @@
 add_library(varplan_core SHARED
+  src/backend_comparison.cpp
   src/boundary_value_problem.cpp
   src/bounding_box.cpp
   src/closest_pair_search.cpp
@@ -8,6 +9,7 @@ add_library(varplan_core SHARED
   src/geometry.cpp
   src/path_checker.cpp
   src/path_utils.cpp
+  src/moveit_import.cpp
   src/parameters.cpp
   src/part_backend.cpp
   src/planar_extrusion.cpp

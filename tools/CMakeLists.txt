@@ -5,7 +5,9 @@ find_package(CLI11 REQUIRED)
 add_library(varplan_cli STATIC
   varplan/result_json.cpp
   varplan/svg_writer.cpp
-  varplan/commands.cpp)
+  varplan/commands.cpp
+  varplan/compare_command.cpp
+  varplan/import_command.cpp)
 target_include_directories(varplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(varplan_cli PUBLIC varplan_core nlohmann_json::nlohmann_json CLI11::CLI11)
 

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev
+  libfcl-dev libccd-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libassimp-dev
 )
 
 # --figures: also what tools/reproduce-paper needs to draw (not needed to build or test).

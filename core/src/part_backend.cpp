@@ -68,16 +68,21 @@ void PartBackend::buildParts() {
   self_pairs_ = index.self_pairs;
 }
 
-DistanceResult PartBackend::query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
-                                  double ignore_above) const {
-  thread_local std::vector<Eigen::Isometry3d> poses;
-  thread_local std::vector<Aabb> boxes;
+void PartBackend::poseRobotParts(const std::vector<Eigen::Isometry3d>& link_poses,
+                                 std::vector<Eigen::Isometry3d>& poses, std::vector<Aabb>& boxes) const {
   poses.clear();
   boxes.clear();
   for (const Placed& part : robot_parts_) {
     poses.push_back(link_poses[std::size_t(part.owner.index)] * part.pose);
     boxes.push_back(part.box.transformed(poses.back()));
   }
+}
+
+DistanceResult PartBackend::query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
+                                  double ignore_above) const {
+  thread_local std::vector<Eigen::Isometry3d> poses;
+  thread_local std::vector<Aabb> boxes;
+  poseRobotParts(link_poses, poses, boxes);
   const double padding = options().padding;
   auto exact = [&](const CandidatePair& pair) {
     const Placed& a = robot_parts_[std::size_t(pair.a)];
@@ -101,8 +106,32 @@ DistanceResult PartBackend::doDistance(const std::vector<Eigen::Isometry3d>& lin
   return query(link_poses, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
 }
 
+bool PartBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                               const Eigen::Isometry3d& pose_b) const {
+  return pairDistance(geometry_a, pose_a, geometry_b, pose_b).distance <= 0.0;
+}
+
 bool PartBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const {
-  return query(link_poses, 0.0, 0.0).distance <= 0.0;
+  if (options().padding > 0.0) return query(link_poses, 0.0, 0.0).distance <= 0.0;
+  // Unpadded: a boolean test on the pairs whose boxes overlap.
+  thread_local std::vector<Eigen::Isometry3d> poses;
+  thread_local std::vector<Aabb> boxes;
+  poseRobotParts(link_poses, poses, boxes);
+  for (std::size_t a = 0; a < robot_parts_.size(); ++a) {
+    for (std::size_t o = 0; o < obstacle_parts_.size(); ++o) {
+      if (gap(boxes[a], obstacle_boxes_[o]) > 0.0) continue;
+      if (pairCollides(robot_parts_[a].geometry, poses[a], obstacle_parts_[o].geometry,
+                       obstacle_parts_[o].pose))
+        return true;
+    }
+  }
+  for (const auto& [a, b] : self_pairs_) {
+    if (gap(boxes[std::size_t(a)], boxes[std::size_t(b)]) > 0.0) continue;
+    if (pairCollides(robot_parts_[std::size_t(a)].geometry, poses[std::size_t(a)],
+                     robot_parts_[std::size_t(b)].geometry, poses[std::size_t(b)]))
+      return true;
+  }
+  return false;
 }
 
 }  // namespace varplan

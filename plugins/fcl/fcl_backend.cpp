@@ -17,6 +17,9 @@ namespace {
 
 using Geometry = std::shared_ptr<fcl::CollisionGeometry<double>>;
 
+// Half the path checker's relative tolerance, so certified bounds stay within it.
+constexpr double kRelativeError = 5e-4;
+
 Geometry triangleModel(const std::vector<Eigen::Vector3d>& vertices,
                        const std::vector<std::array<int, 3>>& triangles) {
   auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
@@ -88,10 +91,13 @@ PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& p
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
   request.gjk_solver_type = fcl::GST_INDEP;
+  // BVH traversal may stop once no node pair can beat the best by more than this factor:
+  // the true distance is then at least the result / (1 + kRelativeError).
+  request.rel_err = kRelativeError;
   fcl::DistanceResultd result;
   fcl::distance(a, pose_a, b, pose_b, request, result);
   if (result.min_distance > 0.0) {
-    out.distance = result.min_distance;
+    out.distance = result.min_distance / (1.0 + kRelativeError);
     out.point_a = result.nearest_points[0];
     out.point_b = result.nearest_points[1];
     const Eigen::Vector3d gap = out.point_a - out.point_b;
@@ -123,6 +129,16 @@ PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& p
     out.point_a = out.point_b = contact_result.getContact(0).pos;
   }
   return out;
+}
+
+bool FclBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                              const Eigen::Isometry3d& pose_b) const {
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  fcl::CollisionResultd result;
+  fcl::collide(geometries_[std::size_t(geometry_a)].get(), pose_a, geometries_[std::size_t(geometry_b)].get(),
+               pose_b, request, result);
+  return result.isCollision();
 }
 
 }  // namespace varplan::fcl_backend

@@ -31,6 +31,8 @@ class FclBackend final : public PartBackend {
   Aabb addGeometry(const SolidShape& shape) override;
   PairDistance pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                             const Eigen::Isometry3d& pose_b) const override;
+  bool pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                    const Eigen::Isometry3d& pose_b) const override;
 
  private:
   std::vector<std::shared_ptr<fcl::CollisionGeometry<double>>> geometries_;

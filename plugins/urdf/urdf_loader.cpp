@@ -77,7 +77,8 @@ void validateXml(const XmlDocument& doc, std::map<std::string, const TiXmlElemen
       }
       if (lower > upper) throw InputError(doc.where(limit), "joint '" + name + "': lower limit above upper");
     }
-    if (const TiXmlElement* axis = joint->FirstChildElement("axis")) {
+    const TiXmlElement* axis = joint->FirstChildElement("axis");
+    if (axis != nullptr && (type == "revolute" || type == "continuous" || type == "prismatic")) {
       const char* xyz = axis->Attribute("xyz");
       double x = 0, y = 0, z = 0;
       if (xyz == nullptr || std::sscanf(xyz, "%lf %lf %lf", &x, &y, &z) != 3 ||
@@ -256,7 +257,9 @@ std::unique_ptr<RobotModel> loadUrdf(const RobotSource& source) {
     if (const auto& joint = link->parent_joint) {
       node.parent = index.at(joint->parent_link_name);
       node.origin = toIsometry(joint->parent_to_joint_origin_transform);
-      node.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z).normalized();
+      if (isMovable(joint->type)) {
+        node.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z).normalized();
+      }
       node.kind = joint->type == ::urdf::Joint::PRISMATIC ? JointKind::Prismatic : JointKind::Revolute;
       const auto found = std::find(chosen.begin(), chosen.end(), joint);
       if (found != chosen.end()) {

@@ -8,6 +8,7 @@
 #include "varplan/core/errors.h"
 #include "varplan/core/path_utils.h"
 #include "varplan/result_json.h"
+#include "varplan/spatial_commands.h"
 #include "varplan/svg_writer.h"
 
 namespace varplan::cli {
@@ -131,8 +132,63 @@ void printEndpoint(const EndpointReport& end, const RobotModel& robot, std::ostr
   out << (d.distance > 0.0 ? "" : "  IN COLLISION") << '\n';
 }
 
-int runCheck(const std::string& file, const std::vector<std::string>& sets, std::ostream& out,
-             std::ostream& err) {
+/** Reads `path` from a result JSON, in the problem's units. */
+Path readResultPath(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError("--path " + file, "cannot open the file");
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError("--path " + file, std::string("not valid JSON: ") + error.what());
+  }
+  if (!document.contains("path") || !document["path"].is_array() || document["path"].empty()) {
+    throw InputError("--path " + file, "no non-empty 'path' list");
+  }
+  Path path;
+  for (const auto& point : document["path"]) {
+    std::vector<double> values;
+    for (const auto& v : point) {
+      if (!v.is_number()) throw InputError("--path " + file, "path points must be lists of numbers");
+      values.push_back(v.get<double>());
+    }
+    path.push_back(Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(values.size())));
+  }
+  return path;
+}
+
+/** Certified and densely sampled distance along a result's path with this problem's backend. */
+int checkPath(const Problem& problem, const Scene& scene, const std::string& file, std::ostream& out) {
+  const Path raw = readResultPath(file);
+  auto same = [](const Configuration& q, const std::vector<double>& values) {
+    return q.size() == Eigen::Index(values.size()) && std::equal(values.begin(), values.end(), q.data());
+  };
+  const bool ends = same(raw.front(), problem.start) && same(raw.back(), problem.goal);
+  Path path;
+  for (const Configuration& q : raw) {
+    path.push_back(
+        toInternal(problem, *scene.robot, std::vector<double>(q.data(), q.data() + q.size()), "--path"));
+  }
+  const ContinuousDistance certified = scene.checker->pathDistance(path);
+  // Independent of the Lipschitz bound: samples no more than kDenseStep apart in every joint.
+  constexpr double kDenseStep = 0.002;
+  double sampled = std::numeric_limits<double>::infinity();
+  bool limits = true;
+  for (const Configuration& q : densifyPath(path, kDenseStep)) {
+    sampled = std::min(sampled, scene.backend->distance(q).distance);
+    limits = limits && scene.robot->withinLimits(q);
+  }
+  out << "path " << file << " (" << path.size() << " points) with " << scene.collision_plugin
+      << ": certified least distance " << certified.lower_bound << ", sampled every " << kDenseStep
+      << " rad (or m) " << sampled << ", within limits " << (limits ? "yes" : "NO") << ", ends at start/goal "
+      << (ends ? "yes" : "NO") << '\n';
+  const bool free = certified.lower_bound > 0.0 && sampled > 0.0 && limits;
+  out << (free ? "path free\n" : "PATH NOT FREE\n");
+  return free && ends ? 0 : 1;
+}
+
+int runCheck(const std::string& file, const std::vector<std::string>& sets, const std::string& path_file,
+             std::ostream& out, std::ostream& err) {
   try {
     const PluginRegistry registry = loadRegistry();
     const Problem problem = loadProblem(file, sets);
@@ -151,6 +207,7 @@ int runCheck(const std::string& file, const std::vector<std::string>& sets, std:
       return 2;
     }
     out << "ok\n";
+    if (!path_file.empty()) return checkPath(problem, scene, path_file, out);
     return 0;
   } catch (const InputError& error) {
     err << "varplan: error: " << error.what() << '\n';
@@ -206,9 +263,36 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
       app.add_subcommand("check", "validate a problem and its files; report start/goal clearance");
   check_cmd->add_option("problem", check_file, "problem YAML file")->required();
   check_cmd->add_option("--set", check_sets, "override a problem key: section.key=value")->take_all();
+  std::string check_path;
+  check_cmd->add_option(
+      "--path", check_path,
+      "also check the path of this result JSON: certified and densely sampled (exit 1 if it "
+      "collides, leaves the limits or misses start/goal)");
 
   CLI::App* plugins_cmd =
       app.add_subcommand("plugins", "list the registered plugins and where they came from");
+
+  ImportArguments import_args;
+  CLI::App* import_cmd = app.add_subcommand(
+      "import-moveit", "a MoveIt PlanningScene + MotionPlanRequest to PROBLEM.yaml and PROBLEM.world.yaml");
+  import_cmd->add_option("scene", import_args.scene, "PlanningScene YAML")->required();
+  import_cmd->add_option("request", import_args.request, "MotionPlanRequest YAML")->required();
+  import_cmd->add_option("--robot", import_args.robot, "the robot's URDF")->required();
+  import_cmd->add_option("--srdf", import_args.srdf, "the robot's SRDF (its disabled pairs are not checked)");
+  import_cmd->add_option("-o,--output", import_args.output, "the problem file to write")->required();
+
+  CompareArguments compare_args;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare-backends",
+      "distances, witnesses, gradients and plans of several collision backends side by side");
+  compare_cmd->add_option("problem", compare_args.problem, "problem YAML file")->required();
+  compare_cmd->add_option("--backends", compare_args.backends,
+                          "comma-separated backends (default: planar_polygon,fcl,bullet or fcl,bullet)");
+  compare_cmd->add_option("--samples", compare_args.samples, "random configurations (default 200)");
+  compare_cmd->add_option("--set", compare_args.sets, "override a problem key: section.key=value")
+      ->take_all();
+  compare_cmd->add_option("--json", compare_args.json, "also write every sample and result as JSON here");
+  compare_cmd->add_flag("!--no-plan", compare_args.plan, "skip planning with each backend");
 
   try {
     app.parse(argc, argv);
@@ -221,8 +305,10 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     return 2;
   }
   if (plan_cmd->parsed()) return runPlan(plan_args, out, err);
-  if (check_cmd->parsed()) return runCheck(check_file, check_sets, out, err);
+  if (check_cmd->parsed()) return runCheck(check_file, check_sets, check_path, out, err);
   if (plugins_cmd->parsed()) return runPlugins(out);
+  if (import_cmd->parsed()) return runImportMoveIt(import_args, out, err);
+  if (compare_cmd->parsed()) return runCompareBackends(compare_args, out, err);
   return 2;
 }
 

@@ -57,6 +57,11 @@ class PartBackend : public CollisionBackend {
   virtual PairDistance pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                                     const Eigen::Isometry3d& pose_b) const = 0;
 
+  /** \brief Whether two stored geometries touch or overlap (unpadded); by default from
+   *  pairDistance(), which backends with a cheaper boolean test override. */
+  virtual bool pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                            const Eigen::Isometry3d& pose_b) const;
+
   DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const override;
   bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const override;
 
@@ -67,6 +72,8 @@ class PartBackend : public CollisionBackend {
     Eigen::Isometry3d pose;  ///< link frame (robot parts) or world frame (obstacle parts)
     Aabb box;                ///< in the geometry's frame
   };
+  void poseRobotParts(const std::vector<Eigen::Isometry3d>& link_poses, std::vector<Eigen::Isometry3d>& poses,
+                      std::vector<Aabb>& boxes) const;
   DistanceResult query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
                        double ignore_above) const;
 
