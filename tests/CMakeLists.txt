@@ -1,9 +1,17 @@
 find_package(GTest REQUIRED)
+
+# The shared robots and benchmark problems beside the project (read-only, used in place).
+set(VARPLAN_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "The shared data folder (robots, MotionBenchMaker problems)")
+if(NOT EXISTS "${VARPLAN_SHARED_DATA_DIR}/robots/panda/panda.urdf")
+  message(FATAL_ERROR "VARPLAN_SHARED_DATA_DIR=${VARPLAN_SHARED_DATA_DIR} holds no robots/panda/panda.urdf")
+endif()
 include(GoogleTest)
 
 set(test_defs
   VARPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VARPLAN_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems"
+  VARPLAN_SHARED_DATA_DIR="${VARPLAN_SHARED_DATA_DIR}"
   VARPLAN_TEST_BROKEN_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/broken_plugins")
 
 # Libraries that claim to be plugins but are broken, for the loader's refusal tests.
@@ -28,13 +36,16 @@ add_executable(varplan_tests
   plugins/planar_chain_test.cpp
   plugins/planar_polygon_backend_test.cpp
   plugins/sbl_test.cpp
+  plugins/spatial_backend_test.cpp
+  plugins/urdf_model_test.cpp
   core/variational_test.cpp
   cli/bundled_problems_test.cpp
   cli/cli_json_test.cpp)
 target_include_directories(varplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(varplan_tests PRIVATE ${test_defs})
 target_link_libraries(varplan_tests PRIVATE
-  varplan_planar_chain_model varplan_planar_polygon_backend varplan_sbl_planner varplan_cli GTest::gtest_main)
+  varplan_planar_chain_model varplan_planar_polygon_backend varplan_sbl_planner varplan_urdf_model varplan_cli
+  GTest::gtest_main)
 add_dependencies(varplan_tests varplan_plugin_broken_abi varplan_plugin_not_a_plugin varplan_plugin_throwing
   varplan_plugins)
 gtest_discover_tests(varplan_tests DISCOVERY_TIMEOUT 60)

@@ -8,18 +8,19 @@
 namespace varplan {
 
 double planarExtrusionThickness(const RobotModel& robot, const World& world) {
+  // Any planar overlap is shallower than the larger body's extent; GJK converges poorly on
+  // needlessly tall prisms, so no taller than twice the largest planar body.
   double extent = 0.0;
-  const Eigen::VectorXd sweep = robot.sweepBounds();
-  if (sweep.size() > 0) extent = sweep.maxCoeff();
-  for (const Body& body : world.obstacles) {
-    if (auto box = primitiveBounds(body.shape))
-      extent = std::max(extent, box->transformed(body.pose).maxNorm());
+  auto consider = [&extent](const Body& body) {
+    if (!isPlanar(body.shape)) return;
+    const Aabb box = *primitiveBounds(body.shape);
+    extent = std::max(extent, (box.hi - box.lo).head<2>().norm());
+  };
+  for (const Body& body : world.obstacles) consider(body);
+  for (int link = 0; link < robot.linkCount(); ++link) {
+    for (const Body& body : robot.linkBodies(link)) consider(body);
   }
-  if (world.bounds) {
-    extent =
-        std::max({extent, world.bounds->min.cwiseAbs().maxCoeff(), world.bounds->max.cwiseAbs().maxCoeff()});
-  }
-  return 4.0 * std::max(extent, 1.0);
+  return 2.0 * std::max(extent, 1e-3);
 }
 
 std::vector<ConvexPrism> extrudePolygon(const Polygon& polygon, double thickness) {

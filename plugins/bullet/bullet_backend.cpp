@@ -4,11 +4,13 @@
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mesh_loader.h"
@@ -19,7 +21,7 @@ namespace {
 // Margins relative to a solid's size: large enough for EPA, and compensated exactly
 // (hulls) or bounded (cylinders).
 constexpr double kHullMarginFraction = 1e-3;
-constexpr double kCylinderMarginFraction = 1e-4;
+constexpr double kCylinderMarginFraction = 1e-6;
 
 btVector3 toBullet(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
@@ -35,13 +37,23 @@ btTransform toBullet(const Eigen::Isometry3d& pose) {
 
 std::unique_ptr<btConvexHullShape> hull(const std::vector<Eigen::Vector3d>& points, Aabb& box,
                                         double& margin) {
+  for (const Eigen::Vector3d& p : points) box.extend(p);
+  // Only the hull's vertices matter to GJK. Bullet's hull computer works on quantised
+  // coordinates, so each vertex it keeps is mapped back to the nearest input point:
+  // the shape is then the exact hull of the input.
+  btConvexHullShape reducer;
+  for (const Eigen::Vector3d& p : points) reducer.addPoint(toBullet(p), false);
+  if (points.size() > 8) reducer.optimizeConvexHull();
   auto shape = std::make_unique<btConvexHullShape>();
-  for (const Eigen::Vector3d& p : points) {
-    shape->addPoint(toBullet(p), false);
-    box.extend(p);
+  for (int i = 0; i < reducer.getNumPoints(); ++i) {
+    const Eigen::Vector3d kept = toEigen(reducer.getUnscaledPoints()[i]);
+    const auto nearest =
+        std::min_element(points.begin(), points.end(), [&kept](const auto& x, const auto& y) {
+          return (x - kept).squaredNorm() < (y - kept).squaredNorm();
+        });
+    shape->addPoint(toBullet(*nearest), false);
   }
   shape->recalcLocalAabb();
-  shape->optimizeConvexHull();
   margin = kHullMarginFraction * std::max((box.hi - box.lo).minCoeff(), 1e-9);
   shape->setMargin(margin);
   return shape;
@@ -72,16 +84,20 @@ Aabb BulletBackend::addGeometry(const SolidShape& shape) {
     solid.shape = hull(corners, box, solid.outset);
   } else if (const auto* s = std::get_if<Sphere>(&shape)) {
     solid.shape = std::make_unique<btSphereShape>(s->radius);
+    solid.core_offset = s->radius;  // its core is the centre
     box = *primitiveBounds(*s);
   } else if (const auto* c = std::get_if<Cylinder>(&shape)) {
     auto cylinder = std::make_unique<btCylinderShapeZ>(btVector3(c->radius, c->radius, 0.5 * c->length));
     const double margin = kCylinderMarginFraction * std::min(c->radius, 0.5 * c->length);
     cylinder->setMargin(margin);
     solid.overstate = (std::sqrt(2.0) - 1.0) * margin;
+    // The core is the cylinder shrunk by the margin; the true one lies within sqrt(2) margin of it.
+    solid.core_offset = std::sqrt(2.0) * margin;
     solid.shape = std::move(cylinder);
     box = *primitiveBounds(*c);
   } else if (const auto* c = std::get_if<Capsule>(&shape)) {
     solid.shape = std::make_unique<btCapsuleShapeZ>(c->radius, c->length);
+    solid.core_offset = c->radius;  // its core is the segment
     box = *primitiveBounds(*c);
   } else if (const auto* m = std::get_if<Mesh>(&shape)) {
     solid.shape = hull(mesh::loadMesh(m->file, m->scale)->vertices, box, solid.outset);
@@ -96,29 +112,47 @@ PairDistance BulletBackend::pairDistance(int geometry_a, const Eigen::Isometry3d
                                          const Eigen::Isometry3d& pose_b) const {
   const Solid& a = solids_[std::size_t(geometry_a)];
   const Solid& b = solids_[std::size_t(geometry_b)];
+  const btTransform ta = toBullet(pose_a), tb = toBullet(pose_b);
+  PairDistance out;
+  // Separated: GJK between the margin-free cores (btGjkPairDetector's GJK stops early on
+  // long thin hulls, off by 1e-4 relative in tests here; btGjkEpa2's does not).
+  btGjkEpaSolver2::sResults core;
+  if (btGjkEpaSolver2::Distance(a.shape.get(), ta, b.shape.get(), tb, ta.getOrigin() - tb.getOrigin(),
+                                core)) {
+    const Eigen::Vector3d wa = toEigen(core.witnesses[0]), wb = toEigen(core.witnesses[1]);
+    const Eigen::Vector3d gap = wa - wb;
+    out.normal = gap.norm() > 0.0 ? Eigen::Vector3d(gap.normalized()) : Eigen::Vector3d::Zero();
+    out.distance = core.distance - a.core_offset - b.core_offset;
+    if (out.distance > 0.0) {
+      out.point_a = wa - a.core_offset * out.normal;
+      out.point_b = wb + b.core_offset * out.normal;
+      return out;
+    }
+  }
+  // Overlapping (or touching within the cores' offsets): EPA with the margins on.
   btVoronoiSimplexSolver simplex;
   btGjkEpaPenetrationDepthSolver depth_solver;
   btGjkPairDetector detector(a.shape.get(), b.shape.get(), &simplex, &depth_solver);
   btGjkPairDetector::ClosestPointInput input;
-  input.m_transformA = toBullet(pose_a);
-  input.m_transformB = toBullet(pose_b);
+  input.m_transformA = ta;
+  input.m_transformB = tb;
   btPointCollector collector;
   detector.getClosestPoints(input, collector, nullptr);
-  PairDistance out;
   if (!collector.m_hasResult) {
-    // GJK and EPA both gave up: deep or degenerate overlap, depth unknown.
+    out.distance = 0.0;
     out.depth_known = false;
+    out.normal = Eigen::Vector3d::Zero();
     out.point_a = pose_a.translation();
     out.point_b = pose_b.translation();
     return out;
   }
-  // Bullet: normal on B pointing to A, point on B; A's point lies `distance` along it.
+  // Bullet: normal on B pointing to A, point on B's inflated solid; A's lies `distance` along it.
   const Eigen::Vector3d normal = toEigen(collector.m_normalOnBInWorld);
   const Eigen::Vector3d on_b = toEigen(collector.m_pointInWorld);
   const Eigen::Vector3d on_a = on_b + collector.m_distance * normal;
-  out.distance = collector.m_distance + a.outset + b.outset - a.overstate - b.overstate;
-  out.point_a = on_a - a.outset * normal;
-  out.point_b = on_b + b.outset * normal;
+  out.distance = std::min(collector.m_distance + a.outset + b.outset - a.overstate - b.overstate, 0.0);
+  out.point_a = on_a + a.outset * normal;
+  out.point_b = on_b - b.outset * normal;
   out.normal = normal;
   return out;
 }

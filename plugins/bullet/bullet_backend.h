@@ -13,12 +13,15 @@ namespace varplan::bullet_backend {
 
 /** \brief Distances by btGjkPairDetector (GJK when separated, EPA depth when overlapping).
  *
+ * Separated pairs: btGjkEpaSolver2::Distance between the margin-free cores, less what
+ * the true solid adds to its core. Overlapping pairs: btGjkPairDetector with EPA.
  * Boxes, convex prisms and meshes are btConvexHullShapes with a small margin outside
- * the hull, added back to the distance, so a hull's distance is exact. A mesh is
+ * the hull (added back in EPA depths), so a hull's distance is exact. A mesh is
  * replaced by its convex hull: an approximation never farther than the mesh (so never
  * unsafe), reported by approximationOf(). Spheres and capsules are exact (their radius
  * is Bullet's margin). Cylinders have Bullet's edges rounded by their margin, which can
- * overstate a distance by at most 0.42 margin; that bound is subtracted. */
+ * overstate a depth by at most 0.42 margin; separated distances subtract sqrt(2) margins
+ * from the core's, so they understate by at most that (1e-6 of the cylinder's size). */
 class BulletBackend final : public PartBackend {
  public:
   BulletBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);
@@ -36,6 +39,9 @@ class BulletBackend final : public PartBackend {
     std::unique_ptr<btConvexShape> shape;
     double outset = 0.0;     ///< how far Bullet's solid extends beyond the true one
     double overstate = 0.0;  ///< largest amount by which Bullet's distance can exceed the true one
+    /** How far the true solid reaches beyond Bullet's margin-free core (no more than this):
+     *  a sphere's radius, a capsule's, sqrt(2) margins for a cylinder, 0 for a hull. */
+    double core_offset = 0.0;
   };
   std::vector<Solid> solids_;
 };

@@ -10,15 +10,14 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <cmath>
+
 #include "mesh_loader.h"
 
 namespace varplan::fcl_backend {
 namespace {
 
 using Geometry = std::shared_ptr<fcl::CollisionGeometry<double>>;
-
-// Half the path checker's relative tolerance, so certified bounds stay within it.
-constexpr double kRelativeError = 5e-4;
 
 Geometry triangleModel(const std::vector<Eigen::Vector3d>& vertices,
                        const std::vector<std::array<int, 3>>& triangles) {
@@ -91,15 +90,22 @@ PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& p
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
   request.gjk_solver_type = fcl::GST_INDEP;
-  // BVH traversal may stop once no node pair can beat the best by more than this factor:
-  // the true distance is then at least the result / (1 + kRelativeError).
-  request.rel_err = kRelativeError;
+  request.distance_tolerance = 1e-10;  // GJK's default 1e-6 overstates cylinder distances by ~1e-6
   fcl::DistanceResultd result;
   fcl::distance(a, pose_a, b, pose_b, request, result);
   if (result.min_distance > 0.0) {
-    out.distance = result.min_distance / (1.0 + kRelativeError);
+    out.distance = result.min_distance;
     out.point_a = result.nearest_points[0];
     out.point_b = result.nearest_points[1];
+    // FCL 0.7 returns some mesh-primitive witnesses (mesh-sphere, seen here) in each
+    // object's own frame rather than the world's: keep whichever reading matches the distance.
+    const Eigen::Vector3d local_a = pose_a * out.point_a, local_b = pose_b * out.point_b;
+    const double tolerance = 1e-9 + 1e-6 * result.min_distance;
+    if (std::abs((out.point_a - out.point_b).norm() - result.min_distance) > tolerance &&
+        std::abs((local_a - local_b).norm() - result.min_distance) <= tolerance) {
+      out.point_a = local_a;
+      out.point_b = local_b;
+    }
     const Eigen::Vector3d gap = out.point_a - out.point_b;
     if (gap.norm() > 0.0) out.normal = gap.normalized();
     return out;

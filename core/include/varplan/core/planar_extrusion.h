@@ -20,7 +20,7 @@ struct ConvexPrism {
   std::vector<std::array<int, 3>> triangles;
 };
 
-/** \brief A thickness larger than twice the scene's extent (robot reach plus obstacles). */
+/** \brief Twice the largest planar body's extent: more than any planar overlap depth. */
 double planarExtrusionThickness(const RobotModel& robot, const World& world);
 
 /** \brief Convex pieces of a simple polygon, extruded to prisms in the polygon's frame. */
