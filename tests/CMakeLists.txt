@@ -40,7 +40,8 @@ add_executable(varplan_tests
   plugins/urdf_model_test.cpp
   core/variational_test.cpp
   cli/bundled_problems_test.cpp
-  cli/cli_json_test.cpp)
+  cli/cli_json_test.cpp
+  cli/moveit_import_test.cpp)
 target_include_directories(varplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(varplan_tests PRIVATE ${test_defs})
 target_link_libraries(varplan_tests PRIVATE
@@ -75,7 +76,14 @@ set(bad_input_cases
   "unknown_plugin_key|${bad}/unknown_plugin_key.yaml|unknown_plugin_key.yaml:11:5: unknown key 'seed_planner.straight_line.pionts'"
   "bad_angle_unit|${bad}/bad_angle_unit.yaml|bad_angle_unit.yaml:4:13: angle_unit: must be 'deg' or 'rad'"
   "future_format|${bad}/future_format.yaml|future_format.yaml:1:17: format_version: unsupported version 2"
-  "negative_c1|${bad}/negative_c1.yaml|negative_c1.yaml:7:7: variational.c1: must be positive")
+  "negative_c1|${bad}/negative_c1.yaml|negative_c1.yaml:7:7: variational.c1: must be positive"
+  "urdf_missing_mesh|${bad}/spatial/urdf_missing_mesh.yaml|arm_missing_mesh.urdf:4: link 'link1': mesh file not found"
+  "urdf_bad_joint|${bad}/spatial/urdf_bad_joint.yaml|arm_bad_joint.urdf:7: joint 'j1' has unknown type 'hinge'"
+  "urdf_no_geometry|${bad}/spatial/urdf_no_geometry.yaml|arm_no_geometry.urdf: no link has <collision> geometry"
+  "urdf_malformed|${bad}/spatial/urdf_malformed.yaml|arm_malformed.urdf:4:1: not well-formed XML"
+  "unknown_tip_link|${bad}/spatial/unknown_tip_link.yaml|arm.urdf: tip link 'gripper' is not a link of the robot"
+  "urdf_wrong_joint_count|${bad}/spatial/urdf_wrong_joint_count.yaml|urdf_wrong_joint_count.yaml:5:8: start has 2 values but the robot has 1 joints"
+  "unknown_shape|${bad}/spatial/unknown_shape.yaml|unknown_shape_world.yaml:3:25: objects.0..shape: unknown shape 'cone'")
 foreach(case IN LISTS bad_input_cases)
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)
@@ -84,6 +92,11 @@ foreach(case IN LISTS bad_input_cases)
   add_test(NAME bad_input.check.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> check ${file})
   add_test(NAME bad_input.plan.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> plan ${file} --quiet)
 endforeach()
+add_test(NAME bad_input.import_moveit.broken_scene COMMAND ${expect} 2 "broken_scene.yaml:4:20: primitive type 'cone' is not supported"
+  $<TARGET_FILE:varplan> import-moveit ${bad}/spatial/broken_scene.yaml ${bad}/spatial/request.yaml
+  --robot ${bad}/spatial/arm.urdf -o ${CMAKE_CURRENT_BINARY_DIR}/never_written.yaml)
+add_test(NAME bad_input.compare_backends.unknown_backend COMMAND ${expect} 2 "--backends: unknown collision plugin 'ode'"
+  $<TARGET_FILE:varplan> compare-backends ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml --backends fcl,ode)
 add_test(NAME bad_input.set_argument COMMAND ${expect} 2 "--set variational.c2=oops: variational.c2: expected a number"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set variational.c2=oops)
 add_test(NAME bad_input.weights_count COMMAND ${expect} 2 "--set variational.weights=.1, 2, 3.: variational.weights has 3 entries"
@@ -115,3 +128,28 @@ if(VARPLAN_BUILD_BENCHMARKS)
     varplan_planar_chain_model varplan_planar_polygon_backend benchmark::benchmark)
   add_dependencies(relaxation_benchmark varplan_plugins)
 endif()
+
+# Spatial plans end to end, each path re-checked by the other 3D backend.
+set(e2e ${CMAKE_CURRENT_SOURCE_DIR}/cli/spatial_end_to_end.sh)
+add_test(NAME spatial.seven_dof_shelf.fcl_checked_by_bullet
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml fcl bullet)
+add_test(NAME spatial.seven_dof_shelf.bullet_checked_by_fcl
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml bullet fcl)
+add_test(NAME spatial.snake_16_window.bullet_checked_by_fcl
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/snake_16_window.yaml bullet fcl)
+# A MotionBenchMaker Panda problem, imported at test time from the shared data.
+set(mbm ${VARPLAN_SHARED_DATA_DIR}/problems/mbm_vamp/panda/table_pick_panda)
+set(panda ${CMAKE_CURRENT_BINARY_DIR}/panda_table_pick_0001.yaml)
+add_test(NAME spatial.import_moveit.panda
+  COMMAND $<TARGET_FILE:varplan> import-moveit ${mbm}/scene0001.yaml ${mbm}/request0001.yaml
+          --robot ${VARPLAN_SHARED_DATA_DIR}/robots/panda/panda.urdf
+          --srdf ${VARPLAN_SHARED_DATA_DIR}/robots/panda/panda.srdf -o ${panda})
+set_tests_properties(spatial.import_moveit.panda PROPERTIES FIXTURES_SETUP panda_problem)
+foreach(pair "fcl;bullet" "bullet;fcl")
+  list(GET pair 0 planner)
+  list(GET pair 1 checker)
+  add_test(NAME spatial.panda_table_pick.${planner}_checked_by_${checker}
+    COMMAND ${e2e} $<TARGET_FILE:varplan> ${panda} ${planner} ${checker})
+  set_tests_properties(spatial.panda_table_pick.${planner}_checked_by_${checker}
+    PROPERTIES FIXTURES_REQUIRED panda_problem)
+endforeach()

@@ -1,0 +1,4 @@
+start_state:
+  joint_state: {name: [j1], position: [0]}
+goal_constraints:
+  - joint_constraints: [{joint_name: j1, position: 0.5}]
