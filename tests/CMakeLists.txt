@@ -127,6 +127,10 @@ if(VARPLAN_BUILD_BENCHMARKS)
   target_link_libraries(relaxation_benchmark PRIVATE
     varplan_planar_chain_model varplan_planar_polygon_backend benchmark::benchmark)
   add_dependencies(relaxation_benchmark varplan_plugins)
+  add_executable(spatial_distance_benchmark benchmarks/spatial_distance_benchmark.cpp)
+  target_compile_definitions(spatial_distance_benchmark PRIVATE ${test_defs})
+  target_link_libraries(spatial_distance_benchmark PRIVATE varplan_core benchmark::benchmark)
+  add_dependencies(spatial_distance_benchmark varplan_plugins)
 endif()
 
 # Spatial plans end to end, each path re-checked by the other 3D backend.

@@ -1,0 +1,78 @@
+// Cost of one distance query per 3D backend: the Panda (meshes) in a MotionBenchMaker
+// bookshelf scene (4 boxes, 3 cylinders), at collision-free random configurations.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "varplan/core/moveit_import.h"
+#include "varplan/core/problem.h"
+
+namespace varplan::test {
+namespace {
+
+const char* const kBackends[] = {"fcl", "bullet"};
+
+struct PandaScene {
+  PluginRegistry registry;
+  std::unique_ptr<RobotModel> robot;
+  World world;
+  std::vector<std::unique_ptr<CollisionBackend>> backends;
+  std::vector<Eigen::VectorXd> configurations;
+
+  PandaScene() {
+    registry.loadFrom(PluginRegistry::defaultSearchPath());
+    const std::string data = VARPLAN_SHARED_DATA_DIR;
+    const std::string problems = data + "/problems/mbm_vamp/panda/bookshelf_small_panda/";
+    RobotSource source;
+    source.file = data + "/robots/panda/panda.urdf";
+    source.srdf = data + "/robots/panda/panda.srdf";
+    robot = registry.createRobotModel("urdf", source);
+    const auto out = std::filesystem::temp_directory_path() / "varplan_bench_panda.yaml";
+    const MoveItImport imported = importMoveIt(
+        {problems + "scene0001.yaml", problems + "request0001.yaml", source.file, source.srdf, out}, *robot);
+    std::ofstream(imported.world_file) << imported.world_yaml;
+    world = loadWorld(imported.world_file);
+    for (const char* name : kBackends)
+      backends.push_back(registry.createCollisionBackend(name, *robot, world, {}));
+    std::mt19937 rng(1);
+    while (configurations.size() < 256) {
+      Eigen::VectorXd q(robot->dof());
+      for (int j = 0; j < q.size(); ++j) {
+        q[j] = std::uniform_real_distribution<double>(robot->jointLimit(j).lower,
+                                                      robot->jointLimit(j).upper)(rng);
+      }
+      if (!backends.front()->inCollision(q)) configurations.push_back(q);
+    }
+  }
+};
+
+const PandaScene& scene() {
+  static const PandaScene instance;
+  return instance;
+}
+
+void BM_PandaDistance(benchmark::State& state) {
+  const CollisionBackend& backend = *scene().backends[std::size_t(state.range(0))];
+  const bool gradient = state.range(1) != 0;
+  state.SetLabel(backend.name());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(backend.distance(scene().configurations[k++ % 256], gradient));
+  }
+}
+BENCHMARK(BM_PandaDistance)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"backend", "gradient"});
+
+void BM_PandaInCollision(benchmark::State& state) {
+  const CollisionBackend& backend = *scene().backends[std::size_t(state.range(0))];
+  state.SetLabel(backend.name());
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(backend.inCollision(scene().configurations[k++ % 256]));
+}
+BENCHMARK(BM_PandaInCollision)->Arg(0)->Arg(1)->ArgNames({"backend"});
+
+}  // namespace
+}  // namespace varplan::test
+
+BENCHMARK_MAIN();
