@@ -83,6 +83,7 @@ BackendComparison compareBackends(const std::vector<const CollisionBackend*>& ba
       }
     }
     if (sample.approximation.empty()) {
+      ++out.exact_samples;
       out.max_exact_spread = std::max(out.max_exact_spread, sample.spread);
       for (std::size_t i = 0; i < sample.results.size(); ++i) {
         for (std::size_t j = i + 1; j < sample.results.size(); ++j) {
@@ -95,6 +96,7 @@ BackendComparison compareBackends(const std::vector<const CollisionBackend*>& ba
         }
       }
     } else {
+      ++out.approximate_samples;
       out.max_approximate_spread = std::max(out.max_approximate_spread, sample.spread);
     }
     out.samples.push_back(std::move(sample));

@@ -35,6 +35,8 @@ struct BackendComparison {
    *  over those where one approximates them. */
   double max_exact_spread = 0.0;
   double max_approximate_spread = 0.0;
+  int exact_samples = 0;  ///< samples in each of the two groups
+  int approximate_samples = 0;
   /** Largest relative gradient difference |g_i - g_j| / max(|g_i|, |g_j|) over samples where
    *  all backends name the same closest pair and are exact (a pair switch changes the gradient). */
   double max_gradient_difference = 0.0;
