@@ -4,6 +4,8 @@ namespace varplan {
 
 BoundaryValueProblem::~BoundaryValueProblem() = default;
 
+void BoundaryValueProblem::project(Eigen::MatrixXd&) const {}
+
 bool BoundaryValueProblem::admissible(const Eigen::MatrixXd&) const {
   return true;
 }

@@ -25,6 +25,7 @@ std::string locate(const Problem& problem, const std::string& key) {
 
 constexpr double kPlanarD0 = 0.1;     // the paper's d0, in its centimetres
 constexpr double kSpatialD0 = 0.001;  // the same 1 mm, in the metres of URDF robots
+constexpr int kSmoothRounds = 8;      // continuation: the penalty weight grows 10^7-fold at most
 
 std::string formatDouble(double value) {
   std::ostringstream out;
@@ -70,12 +71,8 @@ void warn(const PlanOptions& options, const std::string& message) {
 
 VariationalSettings variationalSettings(const Problem& problem, const RobotModel& robot) {
   const VariationalOptions& v = problem.variational;
-  if (v.potential != "paper") {
-    throw InputError(
-        locate(problem, "variational.potential"),
-        "variational.potential: '" + v.potential + "' is not available in this build (only 'paper')");
-  }
   VariationalSettings settings;
+  settings.potential = v.potential == "smooth" ? PotentialKind::Smooth : PotentialKind::Paper;
   settings.c1 = v.c1;
   settings.c2 = v.c2;
   settings.d0 = v.d0.value_or(robot.isPlanar() ? kPlanarD0 : kSpatialD0);
@@ -142,6 +139,64 @@ void optimiseStage(const Problem& problem, const PluginRegistry& registry, const
   if (options.progress) {
     options.progress("optimiser: " + std::to_string(optimized.iterations) + " iterations, stopped by " +
                      optimized.stopped_by + ", length " + formatDouble(optimized.path.path_length));
+  }
+}
+
+/** The smooth penalty from a guess that may collide: success only if the result is certified. */
+void smoothStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
+                 const Scene& scene, const Path& guess, const PlanOptions& options, PlanResult& result) {
+  std::unique_ptr<BvpSolver> solver = registry.createBvpSolver(problem.plugins.solver);
+  BvpOptions bvp;
+  bvp.max_iterations = problem.variational.max_iterations;
+  bvp.tolerance = problem.variational.tolerance;
+  bvp.termination = Termination(0.0, options.cancel);
+  if (options.on_iterate) {
+    bvp.on_iterate = [&options](int iteration, const Eigen::MatrixXd& Z) {
+      Path path;
+      for (Eigen::Index k = 0; k < Z.cols(); ++k) path.push_back(Z.col(k).head(Z.rows() / 2));
+      options.on_iterate(iteration, path);
+    };
+  }
+  if (options.progress) options.progress("optimiser: smooth penalty with " + problem.plugins.solver);
+  const auto start = std::chrono::steady_clock::now();
+  const GuessOutcome outcome =
+      optimizeFromGuess(*scene.checker, guess, variationalSettings(problem, *scene.robot), *solver,
+                        resolved.solver_parameters, bvp, kSmoothRounds);
+  const double seconds = secondsSince(start);
+  OptimizationSummary& optimized = result.optimized;
+  optimized.ran = true;
+  optimized.iterations = outcome.iterations;
+  optimized.rounds = outcome.rounds;
+  optimized.margin = outcome.margin;
+  optimized.converged = outcome.last.solver.stopped_by == BvpStop::Converged;
+  optimized.stopped_by = toString(outcome.last.solver.stopped_by);
+  optimized.path = summarise(problem, scene, outcome.last.path, seconds);
+  const bool seed_free = result.seed->min_distance > 0.0;
+  if (!outcome.certified) {
+    if (seed_free) {  // a free guess stays a valid answer
+      optimized.returned_seed = true;
+      result.path = result.seed_path;
+      result.status = PlanStatus::Success;
+      result.message = "smooth penalty: the optimised path failed certification; the seed is returned";
+    } else {
+      result.status = PlanStatus::OptimizerFailed;
+      result.message = "smooth penalty: after " + std::to_string(outcome.rounds) +
+                       " rounds the path still collides (least distance " +
+                       formatDouble(optimized.path.min_distance) + ")";
+    }
+  } else {
+    const bool worse = seed_free && optimized.path.path_length >= result.seed->path_length &&
+                       optimized.path.min_distance <= result.seed->min_distance;
+    optimized.returned_seed = worse;
+    result.path = toProblemPath(problem, *scene.robot, worse ? guess : outcome.last.path);
+    result.status = PlanStatus::Success;
+    if (worse) result.message = "smooth penalty: no shorter or safer than the seed; the seed is returned";
+  }
+  if (options.progress) {
+    options.progress("optimiser: " + std::to_string(outcome.rounds) + " rounds, " +
+                     std::to_string(outcome.iterations) + " iterations, " +
+                     (outcome.certified ? "certified free" : "still colliding") + ", length " +
+                     formatDouble(optimized.path.path_length));
   }
 }
 
@@ -327,6 +382,8 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
                              resolved.seed_parameters,
                              problem.rng_seed,
                              Termination(problem.time_limit, options.cancel)};
+  const bool smooth = problem.variational.potential == "smooth";
+  request.accept_colliding_guess = smooth && optimise;
   const auto seed_start = std::chrono::steady_clock::now();
   if (options.progress) options.progress("seed: running " + problem.plugins.seed);
   SeedResult seed = seed_planner->plan(request);
@@ -342,9 +399,19 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
   }
   result.seed = summarise(problem, scene, seed.path, seed_seconds);
   result.seed_path = toProblemPath(problem, *scene.robot, seed.path);
-  if (!(result.seed->min_distance > 0.0) ||
-      !std::all_of(seed.path.begin(), seed.path.end(),
-                   [&scene](const Configuration& q) { return scene.robot->withinLimits(q); })) {
+  const bool within_limits =
+      std::all_of(seed.path.begin(), seed.path.end(),
+                  [&scene](const Configuration& q) { return scene.robot->withinLimits(q); });
+  if (smooth && optimise && within_limits) {
+    if (options.progress) {
+      options.progress("seed: " + std::to_string(seed.path.size()) + " points, length " +
+                       formatDouble(result.seed->path_length) + ", least distance " +
+                       formatDouble(result.seed->min_distance));
+    }
+    smoothStage(problem, registry, resolved, scene, seed.path, options, result);
+    return result;
+  }
+  if (!(result.seed->min_distance > 0.0) || !within_limits) {
     result.status = PlanStatus::NoSeed;
     result.message = "seed planner " + problem.plugins.seed + " returned a path that is not certified free";
     return result;

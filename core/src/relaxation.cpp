@@ -66,7 +66,12 @@ BvpResult relax(const BoundaryValueProblem& problem, const Eigen::MatrixXd& init
     }
     const Eigen::VectorXd direction = *proposal.x - state.x;
     double fraction = 1.0;
-    Eigen::MatrixXd candidate = layout.unpack(state.x + direction, initial);
+    auto propose = [&](double f) {
+      Eigen::MatrixXd Z = layout.unpack(state.x + f * direction, initial);
+      problem.project(Z);  // bounded steps: never outside the problem's bounds
+      return Z;
+    };
+    Eigen::MatrixXd candidate = propose(1.0);
     while (!problem.admissible(candidate)) {
       ++result.refused_steps;
       fraction *= 0.5;
@@ -75,10 +80,11 @@ BvpResult relax(const BoundaryValueProblem& problem, const Eigen::MatrixXd& init
         result.message = "every shortened step was refused (it would collide)";
         return result;
       }
-      candidate = layout.unpack(state.x + fraction * direction, initial);
+      candidate = propose(fraction);
     }
-    state.x += fraction * direction;
-    last_step = (fraction * direction).cwiseAbs().maxCoeff();
+    const Eigen::VectorXd next = layout.pack(candidate);
+    last_step = (next - state.x).cwiseAbs().maxCoeff();
+    state.x = next;
     result.Z = candidate;
     result.iterations = iteration + 1;
     if (options.on_iterate) options.on_iterate(result.iterations, result.Z);

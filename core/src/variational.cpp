@@ -23,6 +23,15 @@ PotentialValue paperPotential(double d, double c1, double c2, double d0) {
   return {p, p * slope, p * (slope * slope - 2.0 * c2 / (d0 * d0))};
 }
 
+PotentialValue smoothPenalty(double d, double weight, double margin) {
+  if (d >= margin) return {0.0, 0.0, 0.0};
+  if (d >= 0.0) {
+    const double gap = margin - d;
+    return {weight * gap * gap / (2.0 * margin), -weight * gap / margin, weight / margin};
+  }
+  return {weight * (0.5 * margin - d), -weight, 0.0};
+}
+
 double peakForceDistance(double c2, double d0) {
   return d0 / std::sqrt(2.0 * c2);
 }
@@ -41,9 +50,16 @@ VariationalBvp::VariationalBvp(const PathChecker& checker, VariationalSettings s
   inverse_weights_ = settings_.weights.cwiseInverse();
 }
 
+PotentialValue VariationalBvp::potential(double d) const {
+  if (settings_.potential == PotentialKind::Smooth) {
+    return smoothPenalty(d, settings_.smooth_weight, settings_.smooth_margin);
+  }
+  return paperPotential(d, settings_.c1, settings_.c2, settings_.d0);
+}
+
 Eigen::VectorXd VariationalBvp::potentialGradient(const Configuration& q) const {
   const DistanceResult d = checker_.backend().distance(q, true);
-  const PotentialValue p = paperPotential(d.distance, settings_.c1, settings_.c2, settings_.d0);
+  const PotentialValue p = potential(d.distance);
   return p.first * d.gradient;
 }
 
@@ -59,7 +75,7 @@ Eigen::MatrixXd VariationalBvp::rhsJacobian(const Eigen::VectorXd& z) const {
   G.topRightCorner(dof_, dof_).setIdentity();
   const Configuration q = z.head(dof_);
   const DistanceResult d = checker_.backend().distance(q, true);
-  const PotentialValue p = paperPotential(d.distance, settings_.c1, settings_.c2, settings_.d0);
+  const PotentialValue p = potential(d.distance);
   if (std::abs(p.first) < kNegligibleForce && std::abs(p.second) < kNegligibleForce) return G;
   Eigen::MatrixXd hessian = p.second * d.gradient * d.gradient.transpose();
   if (p.first != 0.0) {
@@ -96,7 +112,15 @@ Path VariationalBvp::pathOf(const Eigen::MatrixXd& Z) const {
 }
 
 bool VariationalBvp::admissible(const Eigen::MatrixXd& Z) const {
+  if (settings_.potential == PotentialKind::Smooth) return Z.allFinite();
   return checker_.pathFree(pathOf(Z), clearance_floor_);
+}
+
+void VariationalBvp::project(Eigen::MatrixXd& Z) const {
+  for (int j = 0; j < dof_; ++j) {
+    const JointLimit limit = checker_.robot().jointLimit(j);
+    Z.row(j) = Z.row(j).cwiseMax(limit.lower).cwiseMin(limit.upper);
+  }
 }
 
 Eigen::MatrixXd VariationalBvp::meshSolution(const Path& path) const {
@@ -135,6 +159,58 @@ OptimizationOutcome optimizePath(const PathChecker& checker, const Path& seed,
   }
   outcome.solver = solver.solve(problem, problem.meshSolution(mesh_path), options, solver_parameters);
   outcome.path = problem.pathOf(outcome.solver.Z);
+  return outcome;
+}
+
+}  // namespace varplan
+
+namespace varplan {
+
+GuessOutcome optimizeFromGuess(const PathChecker& checker, const Path& guess, VariationalSettings settings,
+                               BvpSolver& solver, const ParameterSet& solver_parameters, BvpOptions options,
+                               int rounds, bool record_history) {
+  Path mesh_path = guess;
+  if (settings.mesh_points > 0 && static_cast<std::size_t>(settings.mesh_points) != guess.size()) {
+    mesh_path = resamplePath(guess, static_cast<std::size_t>(settings.mesh_points));
+  }
+  const Eigen::VectorXd sweep = checker.robot().sweepBounds();
+  double largest_step = 0.0;
+  for (std::size_t k = 0; k + 1 < mesh_path.size(); ++k) {
+    largest_step = std::max(largest_step, sweep.dot((mesh_path[k + 1] - mesh_path[k]).cwiseAbs()));
+  }
+  settings.potential = PotentialKind::Smooth;
+  settings.smooth_margin = std::max(settings.d0, largest_step);
+  const double length = std::max(pathLength(mesh_path), 1e-9);
+  const double reach = sweep.size() > 0 ? std::max(sweep.maxCoeff(), 1e-9) : 1.0;
+  const double first_weight = length * length / reach;
+
+  GuessOutcome outcome;
+  outcome.margin = settings.smooth_margin;
+  const Eigen::VectorXd mesh = uniformParameters(mesh_path.size());
+  Path current = mesh_path;
+  for (int round = 0; round < rounds; ++round) {
+    settings.smooth_weight = first_weight * std::pow(10.0, round);
+    const VariationalBvp problem(checker, settings, mesh);
+    BvpOptions round_options = options;
+    if (record_history) {
+      auto user = options.on_iterate;
+      round_options.on_iterate = [&outcome, &problem, user](int iteration, const Eigen::MatrixXd& Z) {
+        outcome.last.history.push_back(problem.pathOf(Z));
+        if (user) user(iteration, Z);
+      };
+    }
+    outcome.last.solver =
+        solver.solve(problem, problem.meshSolution(current), round_options, solver_parameters);
+    outcome.last.path = problem.pathOf(outcome.last.solver.Z);
+    current = outcome.last.path;
+    outcome.rounds = round + 1;
+    outcome.iterations += outcome.last.solver.iterations;
+    outcome.certified = checker.pathFree(current);
+    if (outcome.certified) break;
+    if (outcome.last.solver.stopped_by == BvpStop::TimeLimit ||
+        outcome.last.solver.stopped_by == BvpStop::Cancelled)
+      break;
+  }
   return outcome;
 }
 

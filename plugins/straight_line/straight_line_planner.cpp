@@ -17,13 +17,14 @@ class StraightLinePlanner final : public SeedPlanner {
     SeedResult result;
     result.milestones = 2;
     const ContinuousDistance clearance = request.checker.segmentDistance(request.start, request.goal);
-    if (clearance.collides()) {
+    if (clearance.collides() && !request.accept_colliding_guess) {
       result.status = SeedStatus::Infeasible;
       result.message = "the straight segment from start to goal collides (distance " +
                        std::to_string(clearance.upper_bound) + ")";
       return result;
     }
     result.status = SeedStatus::Found;
+    if (clearance.collides()) result.message = "a colliding guess, for the smooth penalty to push out";
     result.path = straightPath(request.start, request.goal, static_cast<std::size_t>(points));
     return result;
   }
@@ -34,7 +35,8 @@ class StraightLinePlanner final : public SeedPlanner {
 
 VARPLAN_REGISTER_PLUGINS(registrar) {
   registrar.addSeedPlanner("straight_line",
-                           "the straight joint-space segment from start to goal, if it is collision-free",
+                           "the straight joint-space segment from start to goal: if it is collision-free, or "
+                           "as a guess for the smooth penalty",
                            {{"points", varplan::kDefaultPoints, "number of evenly spaced path points (>= 2)",
                              varplan::ParameterUnit::None}},
                            [] { return std::make_unique<varplan::StraightLinePlanner>(); });

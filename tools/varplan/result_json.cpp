@@ -55,6 +55,10 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
     optimized["converged"] = result.optimized.converged;
     optimized["stopped_by"] = result.optimized.stopped_by;
     optimized["returned_seed"] = result.optimized.returned_seed;
+    if (result.optimized.rounds > 0) {
+      optimized["rounds"] = result.optimized.rounds;
+      optimized["margin"] = result.optimized.margin;
+    }
     out["optimized"] = optimized;
   } else {
     out["optimized"] = nullptr;  // plugins.solver: none, or no seed to optimise

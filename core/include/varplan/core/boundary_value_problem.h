@@ -35,6 +35,9 @@ class BoundaryValueProblem {
   /** \brief Hook through which the caller refuses an iterate Z (n x M); solvers then
    *  shorten the step. The paper keeps every iterate collision-free. */
   virtual bool admissible(const Eigen::MatrixXd& Z) const;
+  /** \brief Moves a proposed iterate onto the problem's bounds (joint limits, say) before
+   *  admissible() sees it, so that no iterate ever leaves them; by default nothing. */
+  virtual void project(Eigen::MatrixXd& Z) const;
 };
 
 /** \brief Why a BVP solver stopped. */

@@ -87,6 +87,8 @@ struct OptimizationSummary {
   std::string stopped_by;
   bool ran = false;            ///< false when plugins.solver is "none"
   bool returned_seed = false;  ///< the optimiser accepted no iterate, so the seed is returned
+  int rounds = 0;              ///< continuation rounds of the smooth penalty (0: paper potential)
+  double margin = 0.0;         ///< the smooth penalty's margin (world units)
 };
 
 struct PlanResult {

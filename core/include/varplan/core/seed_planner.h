@@ -33,6 +33,9 @@ struct SeedPlannerRequest {
   ParameterSet parameters;  ///< the plugin's own section, validated against its specs
   std::uint64_t rng_seed = 1;
   Termination termination;  ///< the common time limit and a cancel hook
+  /** The optimiser can start from a colliding guess (variational.potential: smooth):
+   *  planners that build a guess rather than search (straight_line) may then return it. */
+  bool accept_colliding_guess = false;
 };
 
 struct SeedResult {

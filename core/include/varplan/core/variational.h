@@ -24,13 +24,22 @@ struct PotentialValue {
 /** \brief Eq. (6): c1 for d <= 0 (in collision, zero derivatives), else c1 exp(-c2 (d/d0)^2). */
 PotentialValue paperPotential(double d, double c1, double c2, double d0);
 
+/** \brief A C1 penalty of penetration: 0 beyond the margin m, w (m - d)^2 / (2 m) within
+ *  it, and w (m/2 - d) inside obstacles (d < 0), so that it grows linearly with depth and
+ *  its slope -w is continuous across the boundary. */
+PotentialValue smoothPenalty(double d, double weight, double margin);
+
 enum class Formulation { Paper, Penalty };
+enum class PotentialKind { Paper, Smooth };
 
 struct VariationalSettings {
   double c1 = 1.0e30;
   double c2 = 1.0;
   double d0 = 0.1;
-  Eigen::VectorXd weights;  ///< diagonal of W (size dof)
+  PotentialKind potential = PotentialKind::Paper;
+  double smooth_weight = 1.0;  ///< w of smoothPenalty (set per round by optimizeFromGuess)
+  double smooth_margin = 0.1;  ///< m of smoothPenalty
+  Eigen::VectorXd weights;     ///< diagonal of W (size dof)
   Formulation formulation = Formulation::Paper;
   int mesh_points = 0;  ///< 0: the seed's points
 };
@@ -55,8 +64,14 @@ class VariationalBvp final : public BoundaryValueProblem {
   Eigen::MatrixXd rhsJacobian(const Eigen::VectorXd& z) const override;
   std::vector<int> fixedAtStart() const override;
   std::vector<int> fixedAtEnd() const override;
+  /** Paper potential: the whole continuous path within the limits and above the floor.
+   *  Smooth penalty: any path (it starts in collision); limits are kept by project(). */
   bool admissible(const Eigen::MatrixXd& Z) const override;
+  /** \brief Clamps every configuration of Z to the joint limits (bounded steps). */
+  void project(Eigen::MatrixXd& Z) const override;
 
+  /** \brief P(d(q)) and its derivatives in d, for the selected potential. */
+  PotentialValue potential(double d) const;
   /** \brief dP/dq at q. */
   Eigen::VectorXd potentialGradient(const Configuration& q) const;
   /** \brief The mesh solution of a path (Y from central differences over u). */
@@ -64,7 +79,12 @@ class VariationalBvp final : public BoundaryValueProblem {
   Path pathOf(const Eigen::MatrixXd& Z) const;
 
  private:
-  double sign() const { return settings_.formulation == Formulation::Paper ? 1.0 : -1.0; }
+  /** The smooth penalty is always minimised (W q'' = +dP/dq): eq. (7)'s sign would pull
+   *  paths into obstacles, where it is largest. */
+  double sign() const {
+    return settings_.formulation == Formulation::Paper && settings_.potential == PotentialKind::Paper ? 1.0
+                                                                                                      : -1.0;
+  }
 
   const PathChecker& checker_;
   VariationalSettings settings_;
@@ -93,5 +113,26 @@ OptimizationOutcome optimizePath(const PathChecker& checker, const Path& seed,
                                  const VariationalSettings& settings, BvpSolver& solver,
                                  const ParameterSet& solver_parameters, BvpOptions options,
                                  bool record_history = false);
+
+/** \brief What optimizeFromGuess() did, round by round. */
+struct GuessOutcome {
+  OptimizationOutcome last;  ///< the final round (its path, solver result, history)
+  int rounds = 0;
+  int iterations = 0;      ///< over all rounds
+  bool certified = false;  ///< the final path is certified collision-free
+  double margin = 0.0;     ///< the smooth penalty's margin used
+};
+
+/** \brief Drives a guess that may collide (the straight segment, say) out of the obstacles
+ *  with the smooth penalty, by continuation: round r minimises K + w_r P with
+ *  w_r = w_0 10^r, from the previous round's path, until the path is certified
+ *  collision-free or `rounds` rounds have run. w_0 = L^2 / D (L the guess's length, D the
+ *  largest sweep bound) weighs a penetration of one reach like the kinetic term of the
+ *  guess. The margin is the larger of d0 and the largest distance a body point can move
+ *  between neighbouring mesh points of the guess: a path whose mesh points all clear
+ *  it can only collide between them after the path has stretched. */
+GuessOutcome optimizeFromGuess(const PathChecker& checker, const Path& guess, VariationalSettings settings,
+                               BvpSolver& solver, const ParameterSet& solver_parameters, BvpOptions options,
+                               int rounds, bool record_history = false);
 
 }  // namespace varplan
