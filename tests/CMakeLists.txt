@@ -39,6 +39,7 @@ add_executable(varplan_tests
   plugins/spatial_backend_test.cpp
   plugins/urdf_model_test.cpp
   core/variational_test.cpp
+  core/smooth_penalty_test.cpp
   cli/bundled_problems_test.cpp
   cli/cli_json_test.cpp
   cli/moveit_import_test.cpp)
