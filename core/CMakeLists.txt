@@ -10,6 +10,7 @@ add_library(varplan_core SHARED
   src/path_checker.cpp
   src/path_utils.cpp
   src/moveit_import.cpp
+  src/multi_start.cpp
   src/parameters.cpp
   src/part_backend.cpp
   src/planar_extrusion.cpp
@@ -31,7 +32,8 @@ add_library(varplan::core ALIAS varplan_core)
 target_include_directories(varplan_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(varplan_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE ${CMAKE_DL_LIBS})
+find_package(Threads REQUIRED)
+target_link_libraries(varplan_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 set_target_properties(varplan_core PROPERTIES
   OUTPUT_NAME varplan_core
   EXPORT_NAME core

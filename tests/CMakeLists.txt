@@ -40,6 +40,7 @@ add_executable(varplan_tests
   plugins/urdf_model_test.cpp
   core/variational_test.cpp
   core/smooth_penalty_test.cpp
+  core/multi_start_test.cpp
   cli/bundled_problems_test.cpp
   cli/cli_json_test.cpp
   cli/moveit_import_test.cpp)
@@ -133,6 +134,9 @@ if(VARPLAN_BUILD_BENCHMARKS)
   target_link_libraries(spatial_distance_benchmark PRIVATE varplan_core benchmark::benchmark)
   add_dependencies(spatial_distance_benchmark varplan_plugins)
 endif()
+
+# Multi-start through the CLI: alternatives and the per-run table in the JSON.
+add_test(NAME cli.multi_start_json COMMAND sh -c "$<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/two_classes.yaml --quiet | grep -q '\"alternatives\": \\[' ")
 
 # Spatial plans end to end, each path re-checked by the other 3D backend.
 set(e2e ${CMAKE_CURRENT_SOURCE_DIR}/cli/spatial_end_to_end.sh)

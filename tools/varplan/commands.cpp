@@ -75,9 +75,29 @@ int runPlan(const PlanArguments& args, std::ostream& out, std::ostream& err) {
       options.progress = [&err](const std::string& message) { err << "varplan: " << message << '\n'; };
     std::vector<Path> history;
     if (args.history) options.on_iterate = [&history](int, const Path& path) { history.push_back(path); };
-    PlanResult result = plan(problem, registry, options);
-    if (args.max_step > 0.0 && !result.path.empty()) result.path = densifyPath(result.path, args.max_step);
-    nlohmann::json document = resultJson(problem, result);
+    PlanResult result;
+    nlohmann::json document;
+    if (problem.multi_start.seeds > 1) {
+      if (options.progress)
+        options.progress("multi-start: " + std::to_string(problem.multi_start.seeds) + " seeds");
+      MultiStartResult runs = planMultiStart(problem, registry, options);
+      result = runs.runs.at(runs.best >= 0 ? std::size_t(runs.best) : 0).result;
+      if (args.max_step > 0.0) {
+        for (StartRun& run : runs.runs) {
+          if (!run.result.path.empty()) run.result.path = densifyPath(run.result.path, args.max_step);
+        }
+        if (!result.path.empty()) result.path = densifyPath(result.path, args.max_step);
+      }
+      document = multiStartJson(problem, runs);
+      if (options.progress) {
+        options.progress("multi-start: " + std::to_string(runs.topologies) + " topologies in " +
+                         std::to_string(runs.wall_s) + " s on " + std::to_string(runs.threads) + " threads");
+      }
+    } else {
+      result = plan(problem, registry, options);
+      if (args.max_step > 0.0 && !result.path.empty()) result.path = densifyPath(result.path, args.max_step);
+      document = resultJson(problem, result);
+    }
     if ((!args.svg.empty() || args.profile || args.history) && !result.path.empty()) {
       const Scene scene = buildScene(problem, registry);
       if (!args.svg.empty()) writeFile(args.svg, planSvg(problem, scene, result), "--svg");

@@ -78,4 +78,39 @@ nlohmann::json failureJson(const std::string& problem_file, PlanStatus status, c
           {"error", error}};
 }
 
+nlohmann::json multiStartJson(const Problem& problem, const MultiStartResult& result) {
+  const std::size_t shown = result.best >= 0 ? std::size_t(result.best) : 0;
+  nlohmann::json out = resultJson(problem, result.runs.at(shown).result);
+  nlohmann::json runs = nlohmann::json::array();
+  for (const StartRun& run : result.runs) {
+    nlohmann::json row{{"source", run.source}, {"rng_seed", run.rng_seed}};
+    row["status"] = run.ran ? toString(run.result.status) : "not_run";
+    if (run.topology >= 0) {
+      row["path_length"] = run.length;
+      row["min_distance"] = number(run.result.optimized.ran ? run.result.optimized.path.min_distance
+                                                            : run.result.seed->min_distance);
+      row["topology"] = run.topology;
+    }
+    runs.push_back(row);
+  }
+  out["multi_start"] = {{"runs", runs},
+                        {"best", result.best},
+                        {"topologies", result.topologies},
+                        {"threads", result.threads},
+                        {"wall_s", result.wall_s},
+                        {"budget_exhausted", result.budget_exhausted}};
+  nlohmann::json alternatives = nlohmann::json::array();
+  for (int k : result.alternatives) {
+    const StartRun& run = result.runs[std::size_t(k)];
+    alternatives.push_back({{"run", k},
+                            {"source", run.source},
+                            {"rng_seed", run.rng_seed},
+                            {"topology", run.topology},
+                            {"path_length", run.length},
+                            {"path", pathJson(run.result.path)}});
+  }
+  out["alternatives"] = alternatives;
+  return out;
+}
+
 }  // namespace varplan::cli

@@ -2,6 +2,7 @@
 // The contract's result JSON of `varplan plan`.
 #include <nlohmann/json.hpp>
 
+#include "varplan/core/multi_start.h"
 #include "varplan/core/planner.h"
 
 namespace varplan::cli {
@@ -11,6 +12,10 @@ nlohmann::json pathJson(const Path& path);
 
 /** \brief The result document for a finished plan. */
 nlohmann::json resultJson(const Problem& problem, const PlanResult& result);
+
+/** \brief The result document of a multi-start: the best run's, plus `alternatives` (the
+ *  best path of every other topology) and `multi_start` (every run, in seed order). */
+nlohmann::json multiStartJson(const Problem& problem, const MultiStartResult& result);
 
 /** \brief The document for a run that failed before or outside planning. */
 nlohmann::json failureJson(const std::string& problem_file, PlanStatus status, const std::string& error);
