@@ -28,12 +28,14 @@ def main():
     p.add_argument("--robot", required=True)
     p.add_argument("--srdf")
     p.add_argument("--backends", default="fcl,bullet")
+    p.add_argument("--check-with", default="fcl,bullet", help="backends that re-check every success (others than the planner's)")
     p.add_argument("--per-kind", type=int, default=0, help="at most this many problems per scene kind (0: all)")
     p.add_argument("--set", action="append", default=[])
     p.add_argument("--rows", help="also write one JSON line per run here")
     p.add_argument("problems")
     args = p.parse_args()
     backends = args.backends.split(",")
+    checkers = args.check_with.split(",")
     work = tempfile.mkdtemp(prefix="varplan-mbm-")
     rows = []
     print(f"settings: {args.set or 'defaults'}; backends {backends}\n")
@@ -78,7 +80,7 @@ def main():
                 row.update(length=final.get("path_length"), least_distance=final.get("min_distance"))
                 checks = []
                 if result.get("status") == "success":
-                    for other in backends:
+                    for other in checkers:
                         if other == backend:
                             continue
                         checked = run([args.varplan, "check", problem, "--path", result_file,
@@ -101,6 +103,7 @@ def main():
         mine = [r for r in rows if r["backend"] == backend]
         ok = [r for r in mine if r["status"] == "success"]
         free = [r for r in ok if all(v for k, v in r.items() if k.startswith("checked_by_"))]
+        # (a success no other backend re-checked counts as free only by its own certificate)
         pick = lambda key: [r[key] for r in ok if r.get(key) is not None]
         print(f"| {backend} | {len(ok)}/{len(mine)} | {len(free)}/{len(ok)} | {median(pick('seed_length'), 2)} "
               f"| {median(pick('length'), 2)} | {median(pick('least_distance'), 4)} | {median(pick('seed_s'), 2)} "
