@@ -4,6 +4,7 @@ add_subdirectory(bullet)
 add_subdirectory(fcl)
 add_subdirectory(kinsol)
 add_subdirectory(newton)
+add_subdirectory(ompl)
 add_subdirectory(planar_chain)
 add_subdirectory(planar_polygon)
 add_subdirectory(sbl)
@@ -14,4 +15,4 @@ add_subdirectory(urdf)
 add_custom_target(varplan_plugins DEPENDS
   varplan_plugin_kinsol varplan_plugin_newton varplan_plugin_planar_chain varplan_plugin_planar_polygon
   varplan_plugin_sbl varplan_plugin_straight_line varplan_plugin_urdf
-  varplan_plugin_fcl varplan_plugin_bullet)
+  varplan_plugin_fcl varplan_plugin_bullet varplan_plugin_ompl)

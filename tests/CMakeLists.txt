@@ -138,6 +138,15 @@ endif()
 # Multi-start through the CLI: alternatives and the per-run table in the JSON.
 add_test(NAME cli.multi_start_json COMMAND sh -c "$<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/two_classes.yaml --quiet | grep -q '\"alternatives\": \\[' ")
 
+# A small benchmark so that it never rots: one problem, one seed, the default pipelines
+# (the paper's, OMPL alone and OMPL-seeded, the straight line with the smooth penalty).
+add_test(NAME cli.bench_smoke COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --rows ${CMAKE_CURRENT_BINARY_DIR}/bench_rows.jsonl | grep -c '| six_link_five_obstacles | .* | 1/1 |' | grep -qx 4")
+add_test(NAME bad_input.bench.unknown_pipeline COMMAND ${expect} 2 "--pipelines rrt: unknown pipeline"
+  $<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --pipelines rrt)
+add_test(NAME bad_input.ompl.unknown_planner COMMAND ${expect} 2 "--set seed_planner.ompl.planner=RRTx: unknown OMPL planner 'RRTx' .known: BITstar"
+  $<TARGET_FILE:varplan> plan ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --quiet
+  --set plugins.seed=ompl --set seed_planner.ompl.planner=RRTx)
+
 # Spatial plans end to end, each path re-checked by the other 3D backend.
 set(e2e ${CMAKE_CURRENT_SOURCE_DIR}/cli/spatial_end_to_end.sh)
 add_test(NAME spatial.seven_dof_shelf.fcl_checked_by_bullet

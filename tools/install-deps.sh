@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev
   libfcl-dev libccd-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libassimp-dev
+  libompl-dev libboost-dev
 )
 
 # --figures: also what tools/reproduce-paper needs to draw (not needed to build or test).

@@ -7,6 +7,7 @@
 
 #include "varplan/core/errors.h"
 #include "varplan/core/path_utils.h"
+#include "varplan/path_audit.h"
 #include "varplan/result_json.h"
 #include "varplan/spatial_commands.h"
 #include "varplan/svg_writer.h"
@@ -152,59 +153,15 @@ void printEndpoint(const EndpointReport& end, const RobotModel& robot, std::ostr
   out << (d.distance > 0.0 ? "" : "  IN COLLISION") << '\n';
 }
 
-/** Reads `path` from a result JSON, in the problem's units. */
-Path readResultPath(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("--path " + file, "cannot open the file");
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& error) {
-    throw InputError("--path " + file, std::string("not valid JSON: ") + error.what());
-  }
-  if (!document.contains("path") || !document["path"].is_array() || document["path"].empty()) {
-    throw InputError("--path " + file, "no non-empty 'path' list");
-  }
-  Path path;
-  for (const auto& point : document["path"]) {
-    std::vector<double> values;
-    for (const auto& v : point) {
-      if (!v.is_number()) throw InputError("--path " + file, "path points must be lists of numbers");
-      values.push_back(v.get<double>());
-    }
-    path.push_back(Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(values.size())));
-  }
-  return path;
-}
-
 /** Certified and densely sampled distance along a result's path with this problem's backend. */
 int checkPath(const Problem& problem, const Scene& scene, const std::string& file, std::ostream& out) {
-  const Path raw = readResultPath(file);
-  auto same = [](const Configuration& q, const std::vector<double>& values) {
-    return q.size() == Eigen::Index(values.size()) && std::equal(values.begin(), values.end(), q.data());
-  };
-  const bool ends = same(raw.front(), problem.start) && same(raw.back(), problem.goal);
-  Path path;
-  for (const Configuration& q : raw) {
-    path.push_back(
-        toInternal(problem, *scene.robot, std::vector<double>(q.data(), q.data() + q.size()), "--path"));
-  }
-  const ContinuousDistance certified = scene.checker->pathDistance(path);
-  // Independent of the Lipschitz bound: samples no more than kDenseStep apart in every joint.
-  constexpr double kDenseStep = 0.002;
-  double sampled = std::numeric_limits<double>::infinity();
-  bool limits = true;
-  for (const Configuration& q : densifyPath(path, kDenseStep)) {
-    sampled = std::min(sampled, scene.backend->distance(q).distance);
-    limits = limits && scene.robot->withinLimits(q);
-  }
-  out << "path " << file << " (" << path.size() << " points) with " << scene.collision_plugin
-      << ": certified least distance " << certified.lower_bound << ", sampled every " << kDenseStep
-      << " rad (or m) " << sampled << ", within limits " << (limits ? "yes" : "NO") << ", ends at start/goal "
-      << (ends ? "yes" : "NO") << '\n';
-  const bool free = certified.lower_bound > 0.0 && sampled > 0.0 && limits;
-  out << (free ? "path free\n" : "PATH NOT FREE\n");
-  return free && ends ? 0 : 1;
+  const PathAudit audit = auditPath(problem, scene, readResultPath(file, "--path"));
+  out << "path " << file << " (" << audit.points << " points) with " << scene.collision_plugin
+      << ": certified least distance " << audit.certified << ", sampled every " << kAuditStep
+      << " rad (or m) " << audit.sampled << ", within limits " << (audit.within_limits ? "yes" : "NO")
+      << ", ends at start/goal " << (audit.exact_ends ? "yes" : "NO") << '\n';
+  out << (audit.free() ? "path free\n" : "PATH NOT FREE\n");
+  return audit.free() && audit.exact_ends ? 0 : 1;
 }
 
 int runCheck(const std::string& file, const std::vector<std::string>& sets, const std::string& path_file,
@@ -314,6 +271,24 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   compare_cmd->add_option("--json", compare_args.json, "also write every sample and result as JSON here");
   compare_cmd->add_flag("!--no-plan", compare_args.plan, "skip planning with each backend");
 
+  BenchArguments bench_args;
+  CLI::App* bench_cmd = app.add_subcommand(
+      "bench",
+      "problems x pipelines x seeds; every path audited by one backend; rows and a Markdown summary");
+  bench_cmd->add_option("problems", bench_args.problems, "problem YAML files");
+  bench_cmd->add_option("--pipelines", bench_args.pipelines,
+                        "comma-separated built-in pipelines (see --list)");
+  bench_cmd->add_option("--pipeline", bench_args.custom,
+                        "a custom pipeline NAME=key=value;key=value (repeatable)");
+  bench_cmd->add_option("--seeds", bench_args.seeds, "RNG seeds 1..N per problem and pipeline (default 5)");
+  bench_cmd->add_option("--backend", bench_args.backend, "one collision backend for every run and the audit");
+  bench_cmd->add_option("--time-limit", bench_args.time_limit, "seed_planner.time_limit (s) for every run");
+  bench_cmd->add_option("--set", bench_args.sets, "override a problem key in every run")->take_all();
+  bench_cmd->add_option("--rows", bench_args.rows, "write one JSON line per run here");
+  bench_cmd->add_option("--summary", bench_args.summary, "also write the Markdown summary here");
+  bench_cmd->add_flag("--list", bench_args.list, "list the built-in pipelines");
+  bench_cmd->add_flag("--quiet", bench_args.quiet, "no progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -329,6 +304,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   if (plugins_cmd->parsed()) return runPlugins(out);
   if (import_cmd->parsed()) return runImportMoveIt(import_args, out, err);
   if (compare_cmd->parsed()) return runCompareBackends(compare_args, out, err);
+  if (bench_cmd->parsed()) return runBench(bench_args, out, err);
   return 2;
 }
 

@@ -1,0 +1,31 @@
+#pragma once
+/** \file
+ * \brief OMPL's geometric planners as a varplan seed planner.
+ */
+#include <string>
+#include <vector>
+
+#include "varplan/core/seed_planner.h"
+
+namespace varplan::ompl_seed {
+
+/** \brief The names `seed_planner.ompl.planner` accepts. */
+std::vector<std::string> plannerNames();
+
+/** \brief The parameters of seed_planner.ompl: planner, simplify, range. */
+std::vector<ParameterSpec> omplParameters();
+
+/** \brief Any OMPL geometric planner on the joint box (limits as bounds; unbounded joints
+ *  in [-pi, pi]), validity by PathChecker::isValid and motions by its certified
+ *  segmentFree, until a solution (or, for the asymptotically optimal planners, until
+ *  seed_planner.time_limit) with a path-length objective; then optionally OMPL's
+ *  PathSimplifier (`simplify: default` runs simplify() within the remaining time,
+ *  `max` runs simplifyMax()). OMPL's random seed is process-wide: it is set from
+ *  rng_seed on the process's first OMPL plan, so a single `varplan plan` is
+ *  deterministic, several OMPL plans in one process are not. */
+class OmplPlanner final : public SeedPlanner {
+ protected:
+  SeedResult doPlan(const SeedPlannerRequest& request) override;
+};
+
+}  // namespace varplan::ompl_seed

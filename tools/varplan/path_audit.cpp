@@ -1,0 +1,64 @@
+#include "varplan/path_audit.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <limits>
+
+#include "varplan/core/errors.h"
+#include "varplan/core/path_utils.h"
+
+namespace varplan::cli {
+
+PathAudit auditPath(const Problem& problem, const Scene& scene, const Path& raw) {
+  PathAudit audit;
+  audit.points = raw.size();
+  if (raw.empty()) {
+    audit.exact_ends = false;
+    audit.certified = audit.sampled = -std::numeric_limits<double>::infinity();
+    return audit;
+  }
+  auto same = [](const Configuration& q, const std::vector<double>& values) {
+    return q.size() == Eigen::Index(values.size()) && std::equal(values.begin(), values.end(), q.data());
+  };
+  audit.exact_ends = same(raw.front(), problem.start) && same(raw.back(), problem.goal);
+  Path path;
+  for (const Configuration& q : raw) {
+    path.push_back(
+        toInternal(problem, *scene.robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
+  }
+  audit.certified = scene.checker->pathDistance(path).lower_bound;
+  audit.sampled = std::numeric_limits<double>::infinity();
+  for (const Configuration& q : densifyPath(path, kAuditStep)) {
+    audit.sampled = std::min(audit.sampled, scene.backend->distance(q).distance);
+    audit.within_limits = audit.within_limits && scene.robot->withinLimits(q);
+  }
+  return audit;
+}
+
+Path readResultPath(const std::string& file, const std::string& option) {
+  std::ifstream in(file);
+  if (!in) throw InputError(option + " " + file, "cannot open the file");
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(option + " " + file, std::string("not valid JSON: ") + error.what());
+  }
+  if (!document.contains("path") || !document["path"].is_array() || document["path"].empty()) {
+    throw InputError(option + " " + file, "no non-empty 'path' list");
+  }
+  Path path;
+  for (const auto& point : document["path"]) {
+    std::vector<double> values;
+    for (const auto& v : point) {
+      if (!v.is_number()) throw InputError(option + " " + file, "path points must be lists of numbers");
+      values.push_back(v.get<double>());
+    }
+    path.push_back(Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(values.size())));
+  }
+  return path;
+}
+
+}  // namespace varplan::cli
