@@ -153,8 +153,10 @@ add_test(NAME spatial.seven_dof_shelf.fcl_checked_by_bullet
   COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml fcl bullet)
 add_test(NAME spatial.seven_dof_shelf.bullet_checked_by_fcl
   COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml bullet fcl)
+# (SBL takes 12 s here in a release build: sanitizers need more than the problem's 30 s.)
 add_test(NAME spatial.snake_16_window.bullet_checked_by_fcl
-  COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/snake_16_window.yaml bullet fcl)
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/snake_16_window.yaml bullet fcl
+          --set seed_planner.time_limit=600)
 # A MotionBenchMaker Panda problem, imported at test time from the shared data.
 set(mbm ${VARPLAN_SHARED_DATA_DIR}/problems/mbm_vamp/panda/table_pick_panda)
 set(panda ${CMAKE_CURRENT_BINARY_DIR}/panda_table_pick_0001.yaml)

@@ -2,6 +2,7 @@
 // random seed is process-wide), every returned path audited by one backend.
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,8 +63,13 @@ std::vector<std::string> split(const std::string& text, char by) {
   return parts;
 }
 
-/** Runs argv with stdout and stderr discarded; returns the exit code. */
-int spawn(const std::vector<std::string>& argv) {
+struct Spawned {
+  int code = 127;
+  double max_rss_mb = 0.0;  ///< the child's peak resident memory
+};
+
+/** Runs argv with stdout and stderr discarded. */
+Spawned spawn(const std::vector<std::string>& argv) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -74,10 +80,11 @@ int spawn(const std::vector<std::string>& argv) {
   pid_t pid = 0;
   const int failed = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (failed != 0) return 127;
+  if (failed != 0) return {};
   int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, double(usage.ru_maxrss) / 1024.0};
 }
 
 double quantile(std::vector<double> values, double q) {
@@ -168,7 +175,8 @@ int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
             all.push_back("seed_planner.time_limit=" + std::to_string(args.time_limit));
           for (const std::string& s : all) argv.insert(argv.end(), {"--set", s});
           const auto start = std::chrono::steady_clock::now();
-          const int code = spawn(argv);
+          const Spawned child = spawn(argv);
+          const int code = child.code;
           const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           nlohmann::json result;
           if (std::ifstream in(json); in) {
@@ -177,8 +185,8 @@ int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
             } catch (const nlohmann::json::exception&) {
             }
           }
-          nlohmann::json row{
-              {"problem", name}, {"pipeline", pipeline}, {"seed", seed}, {"exit", code}, {"wall_s", wall}};
+          nlohmann::json row{{"problem", name}, {"pipeline", pipeline}, {"seed", seed},
+                             {"exit", code},    {"wall_s", wall},       {"max_rss_mb", child.max_rss_mb}};
           const std::string plan_status = result.value("status", std::string("exit ") + std::to_string(code));
           row["plan_status"] = plan_status;
           std::string status = plan_status;
