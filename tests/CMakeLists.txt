@@ -74,7 +74,7 @@ set(bad_input_cases
   "degenerate_polygon|${bad}/degenerate_polygon.yaml|degenerate_world.yaml:2:3 .polygon 2.: the polygon has zero area"
   "self_intersecting_polygon|${bad}/self_intersecting_polygon.yaml|bowtie_world.yaml:2:3 .polygon 1.: the polygon is not simple"
   "missing_robot_file|${bad}/missing_robot_file.yaml|missing_robot_file.yaml:2:8: robot: robot file not found"
-  "unknown_plugin|${bad}/unknown_plugin.yaml|unknown_plugin.yaml:7:9: unknown seed plugin 'straight_lin'. available: sbl, straight_line"
+  "unknown_plugin|${bad}/unknown_plugin.yaml|unknown_plugin.yaml:7:9: unknown seed plugin 'straight_lin'. available: ompl, sbl, straight_line"
   "unknown_plugin_key|${bad}/unknown_plugin_key.yaml|unknown_plugin_key.yaml:11:5: unknown key 'seed_planner.straight_line.pionts'"
   "bad_angle_unit|${bad}/bad_angle_unit.yaml|bad_angle_unit.yaml:4:13: angle_unit: must be 'deg' or 'rad'"
   "future_format|${bad}/future_format.yaml|future_format.yaml:1:17: format_version: unsupported version 2"

@@ -42,9 +42,16 @@ def main():
     p.add_argument("--varplan", required=True)
     p.add_argument("--seeds", type=int, default=5)
     p.add_argument("--k", type=int, default=8)
+    p.add_argument("--part", choices=["all", "smooth", "multi-start"], default="all")
     p.add_argument("problems", nargs="+")
     args = p.parse_args()
+    if args.part != "multi-start":
+        smooth_table(args)
+    if args.part != "smooth":
+        multi_start_table(args)
 
+
+def smooth_table(args):
     print("| problem | straight segment | pipeline | success | median length | median least distance | median wall s |")
     print("|---|---|---|---|---|---|---|")
     for problem in args.problems:
@@ -63,6 +70,8 @@ def main():
         print(f"| {name} | {collides} | straight line + smooth ({rounds} rounds) | {1 if good else 0}/1 "
               f"| {f.get('path_length', float('nan')):.1f} | {f.get('min_distance', float('nan')):.4f} | {wall:.2f} |", flush=True)
 
+
+def multi_start_table(args):
     print(f"\n| problem | single seed length | best of {args.k} length | gain | topologies | wall 1 thread s | wall 2 threads s | speed-up |")
     print("|---|---|---|---|---|---|---|---|")
     for problem in args.problems:

@@ -37,14 +37,6 @@ Problem isolated(const Problem& problem) {
   return copy;
 }
 
-Path internalPath(const Problem& problem, const RobotModel& robot, const Path& path) {
-  Path out;
-  for (const Configuration& q : path) {
-    out.push_back(toInternal(problem, robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
-  }
-  return out;
-}
-
 }  // namespace
 
 bool sameTopology(const PathChecker& checker, const Path& a, const Path& b, int rungs) {
@@ -130,7 +122,7 @@ MultiStartResult planMultiStart(const Problem& problem, const PluginRegistry& re
     StartRun& run = out.runs[k];
     if (!run.ran || run.result.status != PlanStatus::Success || run.result.path.empty()) continue;
     run.length = pathLength(run.result.path);
-    const Path internal = internalPath(problem, *scene.robot, run.result.path);
+    const Path internal = toInternalPath(problem, *scene.robot, run.result.path);
     for (std::size_t g = 0; g < representatives.size() && run.topology < 0; ++g) {
       if (sameTopology(*scene.checker, representatives[g], internal)) run.topology = static_cast<int>(g);
     }

@@ -84,11 +84,8 @@ VariationalSettings variationalSettings(const Problem& problem, const RobotModel
   return settings;
 }
 
-/** Relaxes the seed; returns the optimised path if it is certified and the solver moved it. */
-void optimiseStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
-                   const Scene& scene, const Path& seed_path, const PlanOptions& options,
-                   PlanResult& result) {
-  std::unique_ptr<BvpSolver> solver = registry.createBvpSolver(problem.plugins.solver);
+/** The problem's iteration limit and tolerance, the caller's cancel token and iterate hook. */
+BvpOptions relaxationOptions(const Problem& problem, const PlanOptions& options) {
   BvpOptions bvp;
   bvp.max_iterations = problem.variational.max_iterations;
   bvp.tolerance = problem.variational.tolerance;
@@ -100,6 +97,15 @@ void optimiseStage(const Problem& problem, const PluginRegistry& registry, const
       options.on_iterate(iteration, path);
     };
   }
+  return bvp;
+}
+
+/** Relaxes the seed; returns the optimised path if it is certified and the solver moved it. */
+void optimiseStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
+                   const Scene& scene, const Path& seed_path, const PlanOptions& options,
+                   PlanResult& result) {
+  std::unique_ptr<BvpSolver> solver = registry.createBvpSolver(problem.plugins.solver);
+  const BvpOptions bvp = relaxationOptions(problem, options);
   if (options.progress) options.progress("optimiser: relaxing with " + problem.plugins.solver);
   const auto start = std::chrono::steady_clock::now();
   const OptimizationOutcome outcome =
@@ -146,17 +152,7 @@ void optimiseStage(const Problem& problem, const PluginRegistry& registry, const
 void smoothStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
                  const Scene& scene, const Path& guess, const PlanOptions& options, PlanResult& result) {
   std::unique_ptr<BvpSolver> solver = registry.createBvpSolver(problem.plugins.solver);
-  BvpOptions bvp;
-  bvp.max_iterations = problem.variational.max_iterations;
-  bvp.tolerance = problem.variational.tolerance;
-  bvp.termination = Termination(0.0, options.cancel);
-  if (options.on_iterate) {
-    bvp.on_iterate = [&options](int iteration, const Eigen::MatrixXd& Z) {
-      Path path;
-      for (Eigen::Index k = 0; k < Z.cols(); ++k) path.push_back(Z.col(k).head(Z.rows() / 2));
-      options.on_iterate(iteration, path);
-    };
-  }
+  const BvpOptions bvp = relaxationOptions(problem, options);
   if (options.progress) options.progress("optimiser: smooth penalty with " + problem.plugins.solver);
   const auto start = std::chrono::steady_clock::now();
   const GuessOutcome outcome =
@@ -252,6 +248,15 @@ Configuration toInternal(const Problem& problem, const RobotModel& robot, const 
     q[j] = robot.jointKind(j) == JointKind::Revolute ? values[j] / angleScale(problem) : values[j];
   }
   return q;
+}
+
+Path toInternalPath(const Problem& problem, const RobotModel& robot, const Path& path) {
+  Path out;
+  out.reserve(path.size());
+  for (const Configuration& q : path) {
+    out.push_back(toInternal(problem, robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
+  }
+  return out;
 }
 
 std::vector<double> toProblemUnits(const Problem& problem, const RobotModel& robot, const Configuration& q) {

@@ -10,6 +10,8 @@
 #include "varplan/core/moveit_import.h"
 #include "varplan/core/problem.h"
 
+#include "support/installed_plugins.h"
+
 namespace varplan::test {
 namespace {
 
@@ -17,12 +19,7 @@ namespace fs = std::filesystem;
 const std::string kData = VARPLAN_SHARED_DATA_DIR;
 
 const PluginRegistry& registry() {
-  static PluginRegistry instance = [] {
-    PluginRegistry r;
-    r.loadFrom(PluginRegistry::defaultSearchPath());
-    return r;
-  }();
-  return instance;
+  return installedPlugins();
 }
 
 fs::path scratch(const std::string& name) {

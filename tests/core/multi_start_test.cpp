@@ -7,16 +7,13 @@
 
 #include "varplan/core/multi_start.h"
 
+#include "support/installed_plugins.h"
+
 namespace varplan::test {
 namespace {
 
 const PluginRegistry& registry() {
-  static PluginRegistry instance = [] {
-    PluginRegistry r;
-    r.loadFrom(PluginRegistry::defaultSearchPath());
-    return r;
-  }();
-  return instance;
+  return installedPlugins();
 }
 
 const std::string kTwoClasses = VARPLAN_TEST_DATA_DIR "/good/two_classes.yaml";

@@ -44,7 +44,7 @@ TEST(PluginRegistry, MisspelledPluginNamesItAndListsTheAvailable) {
     const std::string message = error.what();
     EXPECT_NE(message.find("problem.yaml:7:9"), std::string::npos);
     EXPECT_NE(message.find("'straigth_line'"), std::string::npos);
-    EXPECT_NE(message.find("available: sbl, straight_line"), std::string::npos);
+    EXPECT_NE(message.find("available: ompl, sbl, straight_line"), std::string::npos);
     EXPECT_NE(message.find("searched:"), std::string::npos);
   }
 }

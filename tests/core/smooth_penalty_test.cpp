@@ -10,16 +10,13 @@
 #include "varplan/core/planner.h"
 #include "varplan/core/variational.h"
 
+#include "support/installed_plugins.h"
+
 namespace varplan::test {
 namespace {
 
 const PluginRegistry& registry() {
-  static PluginRegistry instance = [] {
-    PluginRegistry r;
-    r.loadFrom(PluginRegistry::defaultSearchPath());
-    return r;
-  }();
-  return instance;
+  return installedPlugins();
 }
 
 TEST(SmoothPenalty, IsContinuousWithAContinuousSlopeAndGrowsWithDepth) {
@@ -39,14 +36,6 @@ TEST(SmoothPenalty, IsContinuousWithAContinuousSlopeAndGrowsWithDepth) {
   EXPECT_NEAR(smoothPenalty(-2.0, w, m).value - smoothPenalty(-1.0, w, m).value, w, 1e-12);
 }
 
-Path internalPath(const Problem& problem, const RobotModel& robot, const Path& path) {
-  Path out;
-  for (const Configuration& q : path) {
-    out.push_back(toInternal(problem, robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
-  }
-  return out;
-}
-
 TEST(SmoothPenalty, OnlyItPlansFromTheCollidingStraightSegment) {
   const std::string file = VARPLAN_PROBLEMS_DIR "/planar/six_link_five_obstacles.yaml";
   const Problem paper = loadProblem(file, {"plugins.seed=straight_line"});
@@ -60,7 +49,7 @@ TEST(SmoothPenalty, OnlyItPlansFromTheCollidingStraightSegment) {
   EXPECT_GE(result.optimized.rounds, 1);
   auto robot = planar_chain::loadPlanarChain(smooth.robot);
   const auto& chain = dynamic_cast<const planar_chain::PlanarChainModel&>(*robot);
-  const Path path = internalPath(smooth, *robot, result.path);
+  const Path path = toInternalPath(smooth, *robot, result.path);
   for (const Configuration& q : path) EXPECT_TRUE(robot->withinLimits(q));
   EXPECT_FALSE(pathCollidesIndependently(chain.spec(), smooth.world, path, 0.05 * std::numbers::pi / 180.0));
   for (std::size_t j = 0; j < smooth.start.size(); ++j) {
@@ -100,7 +89,8 @@ TEST(JointLimits, NoIterateLeavesThemWhereTheOptimumWouldCrossThem) {
   }
   EXPECT_NEAR(largest_q1(iterates), limit, 1e-12);
   ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
-  for (const Configuration& q : internalPath(tight, *robot, result.path)) EXPECT_TRUE(robot->withinLimits(q));
+  for (const Configuration& q : toInternalPath(tight, *robot, result.path))
+    EXPECT_TRUE(robot->withinLimits(q));
 }
 
 }  // namespace

@@ -13,6 +13,8 @@
 #include "varplan/core/path_utils.h"
 #include "varplan/core/plugin_registry.h"
 
+#include "support/installed_plugins.h"
+
 namespace varplan::test {
 namespace {
 
@@ -174,14 +176,7 @@ class HarmonicBvp final : public BoundaryValueProblem {
 
 class EverySolver : public ::testing::TestWithParam<std::string> {
  protected:
-  static PluginRegistry& registry() {
-    static PluginRegistry instance = [] {
-      PluginRegistry r;
-      r.loadFrom(PluginRegistry::defaultSearchPath());
-      return r;
-    }();
-    return instance;
-  }
+  static const PluginRegistry& registry() { return installedPlugins(); }
   BvpResult solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
                   double time_limit = 0.0) {
     auto solver = registry().createBvpSolver(GetParam());

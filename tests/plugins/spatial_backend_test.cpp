@@ -9,16 +9,13 @@
 #include "varplan/core/planar_extrusion.h"
 #include "varplan/core/problem.h"
 
+#include "support/installed_plugins.h"
+
 namespace varplan::test {
 namespace {
 
 const PluginRegistry& registry() {
-  static PluginRegistry instance = [] {
-    PluginRegistry r;
-    r.loadFrom(PluginRegistry::defaultSearchPath());
-    return r;
-  }();
-  return instance;
+  return installedPlugins();
 }
 
 struct DistanceCase {

@@ -18,6 +18,7 @@
 
 #include "varplan/core/errors.h"
 #include "varplan/core/path_utils.h"
+#include "varplan/guarded.h"
 #include "varplan/path_audit.h"
 #include "varplan/spatial_commands.h"
 
@@ -111,7 +112,7 @@ double number(const nlohmann::json& object, const char* key) {
 }  // namespace
 
 int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
-  try {
+  return guarded(err, [&] {
     PluginRegistry registry;
     registry.loadFrom(PluginRegistry::defaultSearchPath());
     if (args.list) {
@@ -242,13 +243,7 @@ int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
     }
     out << summary.str();
     return 0;
-  } catch (const InputError& error) {
-    err << "varplan: error: " << error.what() << '\n';
-    return 2;
-  } catch (const std::exception& error) {
-    err << "varplan: internal error: " << error.what() << '\n';
-    return 3;
-  }
+  });
 }
 
 }  // namespace varplan::cli

@@ -7,6 +7,7 @@
 
 #include "varplan/core/errors.h"
 #include "varplan/core/path_utils.h"
+#include "varplan/guarded.h"
 #include "varplan/path_audit.h"
 #include "varplan/result_json.h"
 #include "varplan/spatial_commands.h"
@@ -166,7 +167,7 @@ int checkPath(const Problem& problem, const Scene& scene, const std::string& fil
 
 int runCheck(const std::string& file, const std::vector<std::string>& sets, const std::string& path_file,
              std::ostream& out, std::ostream& err) {
-  try {
+  return guarded(err, [&] {
     const PluginRegistry registry = loadRegistry();
     const Problem problem = loadProblem(file, sets);
     const ResolvedPlugins resolved = resolvePlugins(problem, registry);
@@ -186,13 +187,7 @@ int runCheck(const std::string& file, const std::vector<std::string>& sets, cons
     out << "ok\n";
     if (!path_file.empty()) return checkPath(problem, scene, path_file, out);
     return 0;
-  } catch (const InputError& error) {
-    err << "varplan: error: " << error.what() << '\n';
-    return 2;
-  } catch (const std::exception& error) {
-    err << "varplan: internal error: " << error.what() << '\n';
-    return 3;
-  }
+  });
 }
 
 int runPlugins(std::ostream& out) {

@@ -9,6 +9,7 @@
 #include "varplan/core/errors.h"
 #include "varplan/core/path_utils.h"
 #include "varplan/core/planner.h"
+#include "varplan/guarded.h"
 #include "varplan/spatial_commands.h"
 
 namespace varplan::cli {
@@ -21,14 +22,6 @@ std::vector<std::string> split(const std::string& text) {
     if (!part.empty()) parts.push_back(part);
   }
   return parts;
-}
-
-Path internalPath(const Problem& problem, const RobotModel& robot, const Path& path) {
-  Path out;
-  for (const Configuration& q : path) {
-    out.push_back(toInternal(problem, robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
-  }
-  return out;
 }
 
 std::string describe(const CollisionBackend& backend, const DistanceResult& r) {
@@ -46,7 +39,7 @@ std::string describe(const CollisionBackend& backend, const DistanceResult& r) {
 }  // namespace
 
 int runCompareBackends(const CompareArguments& args, std::ostream& out, std::ostream& err) {
-  try {
+  return guarded(err, [&] {
     PluginRegistry registry;
     registry.loadFrom(PluginRegistry::defaultSearchPath());
     const Problem problem = loadProblem(args.problem, args.sets);
@@ -71,7 +64,7 @@ int runCompareBackends(const CompareArguments& args, std::ostream& out, std::ost
     const PlanResult reference = plan(problem, registry, quiet);
     Path along;
     if (!reference.path.empty()) {
-      along = internalPath(problem, *scene.robot, reference.path);
+      along = toInternalPath(problem, *scene.robot, reference.path);
       along = resamplePath(along, std::min<std::size_t>(50, std::max<std::size_t>(2, along.size() * 2)));
     }
     const BackendComparison comparison = compareBackends(pointers, along, args.samples, problem.rng_seed);
@@ -143,7 +136,7 @@ int runCompareBackends(const CompareArguments& args, std::ostream& out, std::ost
         nlohmann::json row{{"status", toString(result.status)}, {"time_s", seconds}};
         out << "  " << std::left << std::setw(16) << name << std::right << toString(result.status);
         if (!result.path.empty()) {
-          const Path path = internalPath(problem, *scene.robot, result.path);
+          const Path path = toInternalPath(problem, *scene.robot, result.path);
           out << " length " << pathLength(result.path) << " in " << seconds << " s; least distance:";
           row["path_length"] = pathLength(result.path);
           for (std::size_t k = 0; k < names.size(); ++k) {
@@ -163,13 +156,7 @@ int runCompareBackends(const CompareArguments& args, std::ostream& out, std::ost
         throw InputError("--json " + args.json, "cannot write the file");
     }
     return 0;
-  } catch (const InputError& error) {
-    err << "varplan: error: " << error.what() << '\n';
-    return 2;
-  } catch (const std::exception& error) {
-    err << "varplan: internal error: " << error.what() << '\n';
-    return 3;
-  }
+  });
 }
 
 }  // namespace varplan::cli

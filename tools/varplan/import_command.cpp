@@ -3,12 +3,13 @@
 #include "varplan/core/errors.h"
 #include "varplan/core/moveit_import.h"
 #include "varplan/core/plugin_registry.h"
+#include "varplan/guarded.h"
 #include "varplan/spatial_commands.h"
 
 namespace varplan::cli {
 
 int runImportMoveIt(const ImportArguments& args, std::ostream& out, std::ostream& err) {
-  try {
+  return guarded(err, [&] {
     PluginRegistry registry;
     registry.loadFrom(PluginRegistry::defaultSearchPath());
     RobotSource source;
@@ -25,13 +26,7 @@ int runImportMoveIt(const ImportArguments& args, std::ostream& out, std::ostream
     out << args.output << ": " << robot->dof() << " joints, " << imported.objects << " objects in "
         << imported.world_file.string() << ", " << imported.allowed_pairs << " allowed link pairs\n";
     return 0;
-  } catch (const InputError& error) {
-    err << "varplan: error: " << error.what() << '\n';
-    return 2;
-  } catch (const std::exception& error) {
-    err << "varplan: internal error: " << error.what() << '\n';
-    return 3;
-  }
+  });
 }
 
 }  // namespace varplan::cli

@@ -41,6 +41,8 @@ Scene buildScene(const Problem& problem, const PluginRegistry& registry);
  *  throws InputError for a wrong count or a non-finite value. */
 Configuration toInternal(const Problem& problem, const RobotModel& robot, const std::vector<double>& values,
                          const std::string& key);
+/** \brief A path in the problem's units to internal units (toInternal point by point). */
+Path toInternalPath(const Problem& problem, const RobotModel& robot, const Path& path);
 /** \brief Internal configuration to the problem's angle unit. */
 std::vector<double> toProblemUnits(const Problem& problem, const RobotModel& robot, const Configuration& q);
 
