@@ -33,15 +33,19 @@ def slope(xs, ys):
 def bench_plots(rows, out):
     problems = sorted({r["problem"] for r in rows})
     pipelines = sorted({r["pipeline"] for r in rows})
-    fig, axes = plt.subplots(1, len(problems), figsize=(4.5 * len(problems), 4), squeeze=False)
-    for ax, problem in zip(axes[0], problems):
+    cols = min(4, len(problems))
+    grid = (len(problems) + cols - 1) // cols
+    fig, axes = plt.subplots(grid, cols, figsize=(4.5 * cols, 3.8 * grid), squeeze=False)
+    for ax in axes.flat[len(problems):]:
+        ax.set_visible(False)
+    for ax, problem in zip(axes.flat, problems):
         for pipeline in pipelines:
             ok = [r for r in rows if r["problem"] == problem and r["pipeline"] == pipeline and r["status"] == "success"]
             ax.scatter([r["least_distance"] for r in ok], [r["path_length"] for r in ok], label=pipeline, s=18)
         ax.set_title(problem, fontsize=9)
         ax.set_xlabel("least distance (world units)")
         ax.set_ylabel("path length (angle unit)")
-    axes[0][0].legend(fontsize=7)
+    axes.flat[0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "bench_length_vs_clearance.png"), dpi=110)
     plt.close(fig)
