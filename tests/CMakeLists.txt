@@ -157,6 +157,21 @@ add_test(NAME spatial.seven_dof_shelf.bullet_checked_by_fcl
 add_test(NAME spatial.snake_16_window.bullet_checked_by_fcl
   COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/snake_16_window.yaml bullet fcl
           --set seed_planner.time_limit=600)
+add_test(NAME spatial.iiwa_shelf.bullet_checked_by_fcl
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/iiwa_shelf.yaml bullet fcl
+          --set seed_planner.time_limit=600)
+# A MotionBenchMaker UR5 problem, imported at test time (the arm base 0.91 m up on its offset
+# joint), seeded by OMPL (SBL finds no seed here within 20000 milestones).
+set(ur5_mbm ${VARPLAN_SHARED_DATA_DIR}/problems/mbm_vamp/ur5/table_pick_ur5)
+set(ur5 ${CMAKE_CURRENT_BINARY_DIR}/ur5_table_pick_0001.yaml)
+add_test(NAME spatial.import_moveit.ur5
+  COMMAND $<TARGET_FILE:varplan> import-moveit ${ur5_mbm}/scene0001.yaml ${ur5_mbm}/request0001.yaml
+          --robot ${VARPLAN_SHARED_DATA_DIR}/robots/ur5_robotiq85/ur5.urdf
+          --srdf ${VARPLAN_SHARED_DATA_DIR}/robots/ur5_robotiq85/ur5.srdf -o ${ur5})
+set_tests_properties(spatial.import_moveit.ur5 PROPERTIES FIXTURES_SETUP ur5_problem)
+add_test(NAME spatial.ur5_table_pick.bullet_checked_by_fcl
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${ur5} bullet fcl --set plugins.seed=ompl --set seed_planner.time_limit=600)
+set_tests_properties(spatial.ur5_table_pick.bullet_checked_by_fcl PROPERTIES FIXTURES_REQUIRED ur5_problem)
 # A MotionBenchMaker Panda problem, imported at test time from the shared data.
 set(mbm ${VARPLAN_SHARED_DATA_DIR}/problems/mbm_vamp/panda/table_pick_panda)
 set(panda ${CMAKE_CURRENT_BINARY_DIR}/panda_table_pick_0001.yaml)

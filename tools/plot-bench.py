@@ -91,10 +91,48 @@ def scaling_plots(benchmark_json, out):
         plt.close(fig)
 
 
+def scaling_rows(files, out):
+    """Rows of `varplan bench` whose size is in the name: problem chain_N (DOF) or pipeline
+    meshN (mesh points). Prints, per size, the median time per solver iteration, optimiser
+    time and peak memory, and the fitted exponents; draws scaling_rows.png."""
+    rows = [r for r in load_rows(files) if r["status"] == "success" and r.get("iterations")]
+    groups = {}
+    for r in rows:
+        if r["problem"].startswith("chain_"):
+            key, size = "DOF (cluttered world)", int(r["problem"].split("_")[1])
+        elif r["pipeline"].startswith("mesh"):
+            key, size = "mesh points (six-link case)", int(r["pipeline"][4:])
+        else:
+            continue
+        groups.setdefault(key, {}).setdefault(size, []).append(r)
+    fig, axes = plt.subplots(1, max(1, len(groups)), figsize=(5.5 * max(1, len(groups)), 4), squeeze=False)
+    for ax, (key, sizes) in zip(axes[0], sorted(groups.items())):
+        xs = sorted(sizes)
+        med = lambda values: sorted(values)[len(values) // 2]
+        per_iteration = [med([r["optimiser_s"] / r["iterations"] * 1000 for r in sizes[x]]) for x in xs]
+        total = [med([r["optimiser_s"] * 1000 for r in sizes[x]]) for x in xs]
+        memory = [med([r["max_rss_mb"] for r in sizes[x]]) for x in xs]
+        print(f"{key}:")
+        for x, a, b, m in zip(xs, per_iteration, total, memory):
+            print(f"  {x:5d}: {a:9.2f} ms per iteration, {b:10.1f} ms optimiser, {m:6.1f} MB peak")
+        if len(xs) >= 2:
+            print(f"  fitted: per iteration ~ size^{slope(xs, per_iteration):.2f}, optimiser ~ size^{slope(xs, total):.2f}, "
+                  f"memory ~ size^{slope(xs, memory):.2f}")
+        ax.loglog(xs, per_iteration, "o-", label="per iteration (ms)")
+        ax.loglog(xs, total, "s-", label="optimiser (ms)")
+        ax.loglog(xs, memory, "^-", label="peak memory (MB)")
+        ax.set_xlabel(key)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "scaling_rows.png"), dpi=110)
+    plt.close(fig)
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--rows", action="append", default=[])
     p.add_argument("--scaling")
+    p.add_argument("--scaling-rows", action="append", default=[])
     p.add_argument("--out", required=True)
     args = p.parse_args()
     os.makedirs(args.out, exist_ok=True)
@@ -102,6 +140,8 @@ def main():
         bench_plots(load_rows(args.rows), args.out)
     if args.scaling:
         scaling_plots(args.scaling, args.out)
+    if args.scaling_rows:
+        scaling_rows(args.scaling_rows, args.out)
 
 
 if __name__ == "__main__":

@@ -35,9 +35,19 @@ $varplan bench "${problems[@]}" --seeds 1 --backend bullet --time-limit 30 --qui
   --set variational.mesh_points=100 --set bvp_solver.kinsol.time_limit=60 \
   --rows "$out/mbm_rows.jsonl" --summary "$out/mbm_summary.md" > /dev/null
 
+# Scaling in a cluttered world: chains of 2 to 32 joints (problems/scaling, OMPL seeds: SBL's
+# faithful connection rule fails beyond 16 joints), and 25 to 800 mesh points on the six-link case.
+$varplan bench problems/scaling/chain_*.yaml --seeds 3 --time-limit 60 --quiet \
+  --pipelines ompl:RRTConnect+variational --rows "$out/scaling_dof_rows.jsonl" > /dev/null
+mesh=()
+for m in 25 50 100 200 400 800; do mesh+=(--pipeline "mesh$m=plugins.seed=sbl;variational.mesh_points=$m"); done
+$varplan bench problems/planar/six_link_five_obstacles.yaml --seeds 3 --quiet --pipelines "" "${mesh[@]}" \
+  --rows "$out/scaling_mesh_rows.jsonl" > /dev/null
+
 build/release/bin/relaxation_benchmark --benchmark_filter='OneIteration/kinsol|FullOptimisation/kinsol' \
   --benchmark_out="$out/relaxation.json" --benchmark_out_format=json > "$out/relaxation.txt"
 
-/usr/bin/python3 tools/plot-bench.py --rows "$out/planar_rows.jsonl" --scaling "$out/relaxation.json" --out "$out/figures" \
+/usr/bin/python3 tools/plot-bench.py --rows "$out/planar_rows.jsonl" --scaling "$out/relaxation.json" \
+  --scaling-rows "$out/scaling_dof_rows.jsonl" --scaling-rows "$out/scaling_mesh_rows.jsonl" --out "$out/figures" \
   | tee "$out/scaling_fits.txt"
 echo "benchmark results in $out"

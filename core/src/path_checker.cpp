@@ -53,6 +53,10 @@ bool PathChecker::segmentFree(const Configuration& a, double da, const Configura
     const Interval piece = pending.front();
     pending.pop_front();
     if (piece.lowerBound(rate) > clearance) continue;
+    // A piece that sweeps less than the certification tolerance and is still unresolved
+    // comes within that tolerance of the clearance: refuse it rather than refine without
+    // end (a grazing segment otherwise costs sweep / distance evaluations).
+    if (rate * (piece.t1 - piece.t0) < kAbsTolerance) return false;
     if (++evaluations > kMaxEvaluationsPerSegment) return false;  // not certifiable: refuse
     const double tm = 0.5 * (piece.t0 + piece.t1);
     const double dm = distance(a + tm * (b - a));

@@ -41,7 +41,8 @@ class PathChecker {
   /** \brief Certifies the continuous segment free, testing midpoints first (bisection order). */
   bool segmentFree(const Configuration& a, const Configuration& b) const;
   /** \brief Same, for a segment whose end distances are already known; with a clearance,
-   *  certifies that the distance stays above it (not only above zero). */
+   *  certifies that the distance stays above it (not only above zero). A segment that
+   *  comes within kAbsTolerance of the clearance may be refused (it is not certified). */
   bool segmentFree(const Configuration& a, double da, const Configuration& b, double db,
                    double clearance = 0.0) const;
 
