@@ -37,11 +37,11 @@ $varplan bench "${problems[@]}" --seeds 1 --backend bullet --time-limit 30 --qui
 
 # Scaling in a cluttered world: chains of 2 to 32 joints (problems/scaling, OMPL seeds: SBL's
 # faithful connection rule fails beyond 16 joints), and 25 to 800 mesh points on the six-link case.
-$varplan bench problems/scaling/chain_*.yaml --seeds 3 --time-limit 60 --quiet \
+$varplan bench problems/scaling/chain_*.yaml --seeds 1 --time-limit 60 --quiet \
   --pipelines ompl:RRTConnect+variational --rows "$out/scaling_dof_rows.jsonl" > /dev/null
 mesh=()
 for m in 25 50 100 200 400 800; do mesh+=(--pipeline "mesh$m=plugins.seed=sbl;variational.mesh_points=$m"); done
-$varplan bench problems/planar/six_link_five_obstacles.yaml --seeds 3 --quiet --pipelines "" "${mesh[@]}" \
+$varplan bench problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --pipelines "" "${mesh[@]}" \
   --rows "$out/scaling_mesh_rows.jsonl" > /dev/null
 
 build/release/bin/relaxation_benchmark --benchmark_filter='OneIteration/kinsol|FullOptimisation/kinsol' \
