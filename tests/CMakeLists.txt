@@ -161,7 +161,8 @@ add_test(NAME spatial.iiwa_shelf.bullet_checked_by_fcl
   COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/iiwa_shelf.yaml bullet fcl
           --set seed_planner.time_limit=600)
 # A MotionBenchMaker UR5 problem, imported at test time (the arm base 0.91 m up on its offset
-# joint), seeded by OMPL (SBL finds no seed here within 20000 milestones).
+# joint), seeded by SBL (the wrist turns from one end of its range to the other: SBL needs
+# its grid to change projection here) and by OMPL.
 set(ur5_mbm ${VARPLAN_SHARED_DATA_DIR}/problems/mbm_vamp/ur5/table_pick_ur5)
 set(ur5 ${CMAKE_CURRENT_BINARY_DIR}/ur5_table_pick_0001.yaml)
 add_test(NAME spatial.import_moveit.ur5
@@ -170,8 +171,11 @@ add_test(NAME spatial.import_moveit.ur5
           --srdf ${VARPLAN_SHARED_DATA_DIR}/robots/ur5_robotiq85/ur5.srdf -o ${ur5})
 set_tests_properties(spatial.import_moveit.ur5 PROPERTIES FIXTURES_SETUP ur5_problem)
 add_test(NAME spatial.ur5_table_pick.bullet_checked_by_fcl
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${ur5} bullet fcl --set seed_planner.time_limit=600)
+add_test(NAME spatial.ur5_table_pick.ompl.bullet_checked_by_fcl
   COMMAND ${e2e} $<TARGET_FILE:varplan> ${ur5} bullet fcl --set plugins.seed=ompl --set seed_planner.time_limit=600)
-set_tests_properties(spatial.ur5_table_pick.bullet_checked_by_fcl PROPERTIES FIXTURES_REQUIRED ur5_problem)
+set_tests_properties(spatial.ur5_table_pick.bullet_checked_by_fcl spatial.ur5_table_pick.ompl.bullet_checked_by_fcl
+  PROPERTIES FIXTURES_REQUIRED ur5_problem)
 # A MotionBenchMaker Panda problem, imported at test time from the shared data.
 set(mbm ${VARPLAN_SHARED_DATA_DIR}/problems/mbm_vamp/panda/table_pick_panda)
 set(panda ${CMAKE_CURRENT_BINARY_DIR}/panda_table_pick_0001.yaml)

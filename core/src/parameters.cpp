@@ -7,7 +7,20 @@ namespace varplan {
 
 ParameterSet::ParameterSet(const std::vector<ParameterSpec>& specs, std::string section)
     : section_(std::move(section)) {
-  for (const ParameterSpec& spec : specs) set(spec.name, spec.default_value, "default");
+  for (const ParameterSpec& spec : specs) {
+    set(spec.name, spec.default_value, "default");
+    units_[spec.name] = spec.unit;
+  }
+}
+
+bool ParameterSet::isDefault(const std::string& name) const {
+  auto it = where_.find(name);
+  return it != where_.end() && it->second == "default";
+}
+
+ParameterUnit ParameterSet::unit(const std::string& name) const {
+  auto it = units_.find(name);
+  return it == units_.end() ? ParameterUnit::None : it->second;
 }
 
 void ParameterSet::set(const std::string& name, ParameterValue value, std::string where) {

@@ -43,8 +43,19 @@ PathSummary summarise(const Problem& problem, const Scene& scene, const Path& in
   return summary;
 }
 
-void recordParameters(const std::string& prefix, const ParameterSet& set, PlanResult& result) {
-  for (const auto& [name, value] : set.values()) result.parameters[prefix + "." + name] = value;
+/** Records a plugin's effective parameters in the problem's units (angles in angle_unit). */
+void recordParameters(const Problem& problem, const std::string& prefix, const ParameterSet& set,
+                      PlanResult& result) {
+  const double to_problem = problem.angle_unit == AngleUnit::Degrees ? 180.0 / std::numbers::pi : 1.0;
+  for (auto [name, value] : set.values()) {
+    if (set.unit(name) == ParameterUnit::Angle) {
+      if (auto* number = std::get_if<double>(&value)) *number *= to_problem;
+      if (auto* numbers = std::get_if<std::vector<double>>(&value)) {
+        for (double& v : *numbers) v *= to_problem;
+      }
+    }
+    result.parameters[prefix + "." + name] = value;
+  }
 }
 
 void recordCommonParameters(const Problem& problem, const RobotModel& robot, PlanResult& result) {
@@ -359,9 +370,11 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
   result.plugins = problem.plugins;
 
   const ResolvedPlugins resolved = resolvePlugins(problem, registry);
-  recordParameters("seed_planner." + problem.plugins.seed, resolved.seed_parameters, result);
+  recordParameters(problem, "seed_planner." + problem.plugins.seed, resolved.seed_parameters, result);
   const bool optimise = problem.plugins.solver != "none";
-  if (optimise) recordParameters("bvp_solver." + problem.plugins.solver, resolved.solver_parameters, result);
+  if (optimise) {
+    recordParameters(problem, "bvp_solver." + problem.plugins.solver, resolved.solver_parameters, result);
+  }
   for (const std::string& warning : resolved.warnings) warn(options, warning);
 
   Scene scene = buildScene(problem, registry);

@@ -20,6 +20,15 @@ constexpr int kSampleAttempts = 5;                        // retries with radius
 constexpr std::int64_t kExpansionsPerMilestone = 10;      // expansions allowed per milestone of the budget
 constexpr double kUnboundedHalfRange = std::numbers::pi;  // unbounded joints sampled in [-180, 180] deg
 constexpr int kProjectedJoints = 2;
+// The density grid projects on two joints: the two that sweep the most (the proximal
+// joints of a chain), as in the paper. A grid that never looks at the other joints lets
+// the trees crowd along them: a UR5 whose start and goal sit at opposite ends of the
+// wrist's range found no seed in 7 of 26 MotionBenchMaker runs (13 problems, 2 seeds).
+// So once the trees have 2000 milestones and have not met, the grid changes every 200
+// milestones, alternately to a random pair of joints and back: 26 of 26 then, while the
+// bundled planar cases, which mostly meet before 2000, keep their seeds (80 of 80 runs).
+constexpr std::int64_t kFirstReprojection = 2000;  // milestones before the grid first changes
+constexpr std::int64_t kReprojectEvery = 200;      // milestones between two changes of the grid
 
 struct Milestone {
   Configuration q;
@@ -63,6 +72,10 @@ class Search {
                        "no path within " + std::to_string(nodes_.size()) + " milestones");
       }
       ++statistics_.expansions;
+      if (static_cast<std::int64_t>(nodes_.size()) >= next_reprojection_) {
+        next_reprojection_ = static_cast<std::int64_t>(nodes_.size()) + kReprojectEvery;
+        reproject();
+      }
       const int tree = static_cast<int>(expansion % 2);
       const int fresh = expand(tree);
       if (fresh < 0) continue;
@@ -82,6 +95,26 @@ class Search {
     if (parent >= 0) nodes_[parent].children.push_back(index);
     grids_[tree].insert(index, q);
     return index;
+  }
+
+  /** Rebuilds both grids on the next projection: a random pair of joints after the
+   *  widest-sweeping pair, that pair after a random one. */
+  void reproject() {
+    const int n = robot_.dof();
+    if (n <= kProjectedJoints) return;
+    std::vector<int> joints = projectionJoints(robot_);
+    if (++reprojections_ % 2 == 1) {
+      joints.resize(static_cast<std::size_t>(n));
+      for (int j = 0; j < n; ++j) joints[j] = j;
+      for (int k = 0; k < kProjectedJoints; ++k) {  // a partial Fisher-Yates shuffle
+        std::swap(joints[k], joints[k + std::uniform_int_distribution<int>(0, n - 1 - k)(rng_)]);
+      }
+      joints.resize(kProjectedJoints);
+      std::sort(joints.begin(), joints.end());
+    }
+    for (auto& grid : grids_) grid = DensityGrid(joints, rho_);
+    for (std::size_t k = 0; k < nodes_.size(); ++k)
+      grids_[nodes_[k].tree].insert(static_cast<int>(k), nodes_[k].q);
   }
 
   /** A collision-free sample within rho of a density-selected milestone, or -1. */
@@ -246,6 +279,8 @@ class Search {
   std::vector<Milestone> nodes_;
   std::vector<int> path_;
   bool bridge_checked_ = false;
+  std::int64_t next_reprojection_ = kFirstReprojection;
+  int reprojections_ = 0;
 };
 
 }  // namespace

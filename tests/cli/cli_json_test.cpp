@@ -65,6 +65,19 @@ TEST(CliJson, SameResultInRadians) {
               1e-3);
 }
 
+TEST(CliJson, AngleParametersAreReportedInTheProblemsUnit) {
+  // rho is given in angle_unit and reported back in it, not in the radians plugins see.
+  const CliRun set =
+      runCli({"plan", kExample, "--quiet", "--set", "plugins.seed=sbl", "--set", "seed_planner.sbl.rho=20"});
+  ASSERT_EQ(set.code, 0) << set.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(set.out)["parameters"]["seed_planner.sbl.rho"].get<double>(), 20.0);
+  const CliRun rad =
+      runCli({"plan", kExample, "--quiet", "--set", "plugins.seed=sbl", "--set", "angle_unit=rad", "--set",
+              "start=[0,0,0,0,0,0]", "--set", "goal=[0.5,0,0,0,0,0]", "--set", "seed_planner.sbl.rho=0.25"});
+  ASSERT_EQ(rad.code, 0) << rad.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(rad.out)["parameters"]["seed_planner.sbl.rho"].get<double>(), 0.25);
+}
+
 TEST(CliJson, MaxStepDensifiesThePath) {
   const auto json = nlohmann::json::parse(runCli({"plan", kExample, "--quiet", "--max-step", "1"}).out);
   const auto& path = json["path"];

@@ -34,6 +34,10 @@ class ParameterSet {
   void set(const std::string& name, ParameterValue value, std::string where);
 
   bool has(const std::string& name) const { return values_.count(name) != 0; }
+  /** \brief True while a value is its spec's default (not set by the problem or --set). */
+  bool isDefault(const std::string& name) const;
+  /** \brief The unit its spec declares (None for values set without a spec). */
+  ParameterUnit unit(const std::string& name) const;
   double getDouble(const std::string& name) const;
   std::int64_t getInt(const std::string& name) const;
   bool getBool(const std::string& name) const;
@@ -50,6 +54,7 @@ class ParameterSet {
   std::string section_;
   std::map<std::string, ParameterValue> values_;
   std::map<std::string, std::string> where_;
+  std::map<std::string, ParameterUnit> units_;
 };
 
 /** \brief A parameter value as text (for listings and error messages). */
