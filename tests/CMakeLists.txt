@@ -67,7 +67,7 @@ set(bad_input_cases
   "unknown_key|${bad}/unknown_key.yaml|unknown_key.yaml:5:1: unknown key 'strat'"
   "wrong_joint_count|${bad}/wrong_joint_count.yaml|wrong_joint_count.yaml:4:8: start has 3 values but the robot has 2 joints"
   "nan|${bad}/nan_start.yaml|nan_start.yaml:4:8 .element 2.: start: expected a finite number"
-  "start_in_collision|${bad}/start_in_collision.yaml|start_in_collision.yaml:4:8: start is in collision"
+  "start_in_collision|${bad}/start_in_collision.yaml|start_in_collision.yaml:4:8: start is in collision .distance [-0-9.]+, link2 to obstacle 1"
   "goal_in_collision|${bad}/goal_in_collision.yaml|goal_in_collision.yaml:5:7: goal is in collision"
   "start_outside_limits|${bad}/start_outside_limits.yaml|start_outside_limits.yaml:4:8: start is outside the joint limits"
   "inverted_limit|${bad}/inverted_limit.yaml|inverted_limit_robot.yaml:3:17 .joint 2.: .*inverted"

@@ -11,14 +11,6 @@
 namespace varplan {
 namespace {
 
-const Shape* shapeOf(const CollisionBackend& backend, const BodyRef& ref) {
-  if (ref.kind == BodyRef::Kind::RobotLink) {
-    return &backend.robot().linkBodies(ref.index).at(std::size_t(ref.body)).shape;
-  }
-  if (ref.kind == BodyRef::Kind::Obstacle) return &backend.world().obstacles.at(std::size_t(ref.index)).shape;
-  return nullptr;
-}
-
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
   std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
@@ -73,7 +65,7 @@ BackendComparison compareBackends(const std::vector<const CollisionBackend*>& ba
     for (std::size_t k = 0; k < backends.size(); ++k) {
       for (const DistanceResult& r : sample.results) {
         for (const BodyRef* ref : {&r.body_a, &r.body_b}) {
-          const Shape* shape = shapeOf(*backends[k], *ref);
+          const Shape* shape = backends[k]->shapeOf(*ref);
           if (shape == nullptr) continue;
           const std::string why = backends[k]->approximationOf(*shape);
           if (!why.empty() && sample.approximation.find(why) == std::string::npos) {

@@ -1,5 +1,6 @@
 #include "varplan/core/collision_backend.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -34,6 +35,47 @@ bool CollisionBackend::inCollision(const Configuration& q) const {
 
 std::string CollisionBackend::approximationOf(const Shape&) const {
   return "";
+}
+
+const Shape* CollisionBackend::shapeOf(const BodyRef& ref) const {
+  if (ref.kind == BodyRef::Kind::RobotLink) {
+    return &robot_.linkBodies(ref.index).at(static_cast<std::size_t>(ref.body)).shape;
+  }
+  if (ref.kind == BodyRef::Kind::Obstacle)
+    return &world_.obstacles.at(static_cast<std::size_t>(ref.index)).shape;
+  return nullptr;
+}
+
+std::string CollisionBackend::describe(const DistanceResult& result) const {
+  auto nameOf = [this](const BodyRef& ref) -> std::string {
+    switch (ref.kind) {
+      case BodyRef::Kind::RobotLink: return robot_.linkName(ref.index);
+      case BodyRef::Kind::Obstacle: {
+        const std::string& name = world_.obstacles.at(static_cast<std::size_t>(ref.index)).name;
+        return "obstacle " + std::to_string(ref.index + 1) + (name.empty() ? "" : " (" + name + ")");
+      }
+      case BodyRef::Kind::Bounds: return "workspace bounds";
+      case BodyRef::Kind::None: break;
+    }
+    return "nothing";
+  };
+  std::string text = nameOf(result.body_a) + " to " + nameOf(result.body_b);
+  std::vector<std::pair<std::string, std::string>> approximated;  // (how, bodies), in order met
+  for (const BodyRef* ref : {&result.body_a, &result.body_b}) {
+    const Shape* shape = shapeOf(*ref);
+    const std::string how = shape != nullptr ? approximationOf(*shape) : "";
+    if (how.empty()) continue;
+    auto same =
+        std::find_if(approximated.begin(), approximated.end(), [&](const auto& a) { return a.first == how; });
+    if (same == approximated.end()) {
+      approximated.emplace_back(how, nameOf(*ref));
+    } else {
+      same->second += " and " + nameOf(*ref);
+    }
+  }
+  for (const auto& [how, bodies] : approximated)
+    text += "; " + name() + " models " + bodies + " by the " + how;
+  return text;
 }
 
 bool CollisionBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const {

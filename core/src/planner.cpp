@@ -300,7 +300,7 @@ bool CheckReport::ok() const {
          goal.distance.distance > 0.0;
 }
 
-std::string CheckReport::problemDescription() const {
+std::string CheckReport::problemDescription(const CollisionBackend& backend) const {
   std::ostringstream out;
   for (const EndpointReport* end : {&start, &goal}) {
     if (!end->within_limits) {
@@ -308,7 +308,8 @@ std::string CheckReport::problemDescription() const {
       return out.str();
     }
     if (end->distance.distance <= 0.0) {
-      out << end->name << " is in collision (distance " << end->distance.distance << ")";
+      out << end->name << " is in collision (distance " << end->distance.distance << ", "
+          << backend.describe(end->distance) << ")";
       return out.str();
     }
   }
@@ -390,7 +391,7 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
   if (!check.ok()) {
     const std::string key =
         check.start.within_limits && check.start.distance.distance > 0.0 ? "goal" : "start";
-    throw InputError(locate(problem, key), check.problemDescription());
+    throw InputError(locate(problem, key), check.problemDescription(*scene.backend));
   }
 
   std::unique_ptr<SeedPlanner> seed_planner = registry.createSeedPlanner(problem.plugins.seed);

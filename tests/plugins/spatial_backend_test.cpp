@@ -144,6 +144,20 @@ TEST_P(Conformance, PaddingIsSubtractedOnce) {
   EXPECT_TRUE(backend->inCollision(Eigen::VectorXd::Constant(1, 0.66)));
 }
 
+TEST_P(Conformance, DescribesTheBodiesAndHowTheBackendModelsThem) {
+  auto robot = registry().createRobotModel("urdf", probeSource(mesh()));
+  World world;
+  world.obstacles.push_back(obstacle(Box{{0.4, 0.4, 0.4}}, {1, 0, 0}));
+  world.obstacles.back().name = "crate";
+  auto backend = registry().createCollisionBackend(GetParam(), *robot, world, {});
+  const std::string text = backend->describe(backend->distance(Eigen::VectorXd::Constant(1, 0.9)));
+  EXPECT_NE(text.find(robot->linkName(robot->linkCount() - 1) + " to obstacle 1 (crate)"), std::string::npos)
+      << text;
+  // Bullet takes a mesh's convex hull (exact for this cube); FCL keeps the triangles.
+  const bool hull = GetParam() == "bullet";
+  EXPECT_EQ(text.find("by the convex hull of the mesh") != std::string::npos, hull) << text;
+}
+
 INSTANTIATE_TEST_SUITE_P(Spatial, Conformance, ::testing::Values("fcl", "bullet"));
 
 /** Planar problems through the 3D backends: extruded distances equal the planar ones. */

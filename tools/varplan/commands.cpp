@@ -133,7 +133,7 @@ int runPlan(const PlanArguments& args, std::ostream& out, std::ostream& err) {
   }
 }
 
-void printEndpoint(const EndpointReport& end, const RobotModel& robot, std::ostream& out) {
+void printEndpoint(const EndpointReport& end, const CollisionBackend& backend, std::ostream& out) {
   out << end.name << ": ";
   if (!end.within_limits) {
     out << "outside the limits of joint " << end.violated_joint + 1 << '\n';
@@ -141,16 +141,7 @@ void printEndpoint(const EndpointReport& end, const RobotModel& robot, std::ostr
   }
   const DistanceResult& d = end.distance;
   out << "clearance " << d.distance;
-  if (d.body_a.kind == BodyRef::Kind::RobotLink) {
-    out << " (" << robot.linkName(d.body_a.index) << " to ";
-    if (d.body_b.kind == BodyRef::Kind::RobotLink)
-      out << robot.linkName(d.body_b.index);
-    else if (d.body_b.kind == BodyRef::Kind::Bounds)
-      out << "workspace bounds";
-    else
-      out << "obstacle " << d.body_b.index + 1;
-    out << ')';
-  }
+  if (d.body_a.kind == BodyRef::Kind::RobotLink) out << " (" << backend.describe(d) << ')';
   out << (d.distance > 0.0 ? "" : "  IN COLLISION") << '\n';
 }
 
@@ -177,11 +168,11 @@ int runCheck(const std::string& file, const std::vector<std::string>& sets, cons
     out << file << ": " << scene.robot->dof() << " joints, " << problem.world.obstacles.size()
         << " obstacles, plugins " << problem.plugins.robot << '/' << problem.plugins.collision << '/'
         << problem.plugins.seed << '/' << problem.plugins.solver << '\n';
-    printEndpoint(report.start, *scene.robot, out);
-    printEndpoint(report.goal, *scene.robot, out);
+    printEndpoint(report.start, *scene.backend, out);
+    printEndpoint(report.goal, *scene.backend, out);
     if (!report.ok()) {
       err << "varplan: error: " << problem.locator.whereRemembered(report.failedKey()) << ": "
-          << report.problemDescription() << '\n';
+          << report.problemDescription(*scene.backend) << '\n';
       return 2;
     }
     out << "ok\n";

@@ -65,6 +65,13 @@ class CollisionBackend {
   /** \brief How this backend models a shape when not exactly ("convex hull of the mesh");
    *  empty when exact. */
   virtual std::string approximationOf(const Shape& shape) const;
+  /** \brief What realises a result, in words: "forearm_link to obstacle 3 (table)", then
+   *  how this backend approximates those bodies ("; bullet models forearm_link by the
+   *  convex hull of the mesh"), so that a collision one backend reports and another does
+   *  not explains itself. */
+  std::string describe(const DistanceResult& result) const;
+  /** \brief The shape of a robot body or obstacle; nullptr for the bounds or nothing. */
+  const Shape* shapeOf(const BodyRef& ref) const;
 
  protected:
   CollisionBackend(const RobotModel& robot, World world, CollisionOptions options);

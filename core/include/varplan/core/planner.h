@@ -62,8 +62,9 @@ struct CheckReport {
   EndpointReport start;
   EndpointReport goal;
   bool ok() const;
-  std::string problemDescription() const;  ///< empty when ok()
-  std::string failedKey() const;           ///< "start" or "goal" (the first that fails), empty when ok()
+  /** \brief What is wrong, naming the bodies in collision; empty when ok(). */
+  std::string problemDescription(const CollisionBackend& backend) const;
+  std::string failedKey() const;  ///< "start" or "goal" (the first that fails), empty when ok()
 };
 /** \brief Builds the scene and checks that start and goal are within limits and free. */
 CheckReport checkEndpoints(const Problem& problem, const Scene& scene);
