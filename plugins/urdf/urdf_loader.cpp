@@ -167,7 +167,9 @@ Body toBody(const XmlDocument& doc, const TiXmlElement* link_element, const std:
 }
 
 /** Moving joints in chain order: those on the paths from the root to the tips, or, with
- *  no tip named, every moving joint provided they all lie on one path. */
+ *  no tip named, every moving joint: the tips are then the child links of the moving
+ *  joints with no moving joint below them, in the order of their joints' names (one tip
+ *  for a chain; a two-armed robot's two wrists). */
 std::vector<::urdf::JointConstSharedPtr> chooseJoints(const ::urdf::ModelInterface& model,
                                                       const RobotSource& source) {
   auto path_to = [&](const std::string& tip) {
@@ -181,27 +183,17 @@ std::vector<::urdf::JointConstSharedPtr> chooseJoints(const ::urdf::ModelInterfa
   };
   std::vector<std::string> tips = source.tip_links;
   if (tips.empty()) {
-    // The deepest link below a moving joint must be reached through all of them.
     std::vector<::urdf::JointConstSharedPtr> moving;
     for (const auto& [name, joint] : model.joints_) {
       if (isMovable(joint->type) && !joint->mimic) moving.push_back(joint);
     }
-    std::string deepest;
-    std::size_t depth = 0;
     for (const auto& joint : moving) {
-      const std::size_t d = path_to(joint->child_link_name).size();
-      if (d > depth || deepest.empty()) depth = d, deepest = joint->child_link_name;
-    }
-    if (!deepest.empty()) {
-      const auto path = path_to(deepest);
-      for (const auto& joint : moving) {
-        if (std::find(path.begin(), path.end(), joint) == path.end()) {
-          throw InputError(source.file.string(), "the robot branches (joint '" + joint->name +
-                                                     "' is off the chain to '" + deepest +
-                                                     "'): name the tip link(s) with tip_link");
-        }
-      }
-      tips = {deepest};
+      const bool terminal = std::none_of(moving.begin(), moving.end(), [&](const auto& other) {
+        if (other == joint) return false;
+        const auto above = path_to(other->child_link_name);
+        return std::find(above.begin(), above.end(), joint) != above.end();
+      });
+      if (terminal) tips.push_back(joint->child_link_name);
     }
   }
   std::vector<::urdf::JointConstSharedPtr> chosen;

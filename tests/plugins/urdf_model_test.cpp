@@ -136,13 +136,13 @@ TEST(UrdfModel, AdjacentAndRigidPairsAreSkippedAndAllowedPairsToo) {
   EXPECT_EQ(names(*allowed), (std::vector<std::pair<std::string, std::string>>{{"base", "link2"}}));
 }
 
-TEST(UrdfModel, ABranchedRobotNeedsATipAndHoldsTheOtherJoints) {
-  try {
-    load(armUrdf(true));
-    FAIL() << "expected an error";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("tip_link"), std::string::npos) << error.what();
-  }
+TEST(UrdfModel, ABranchedRobotWithoutATipMovesEveryJointAndWithOneHoldsTheOthers) {
+  // No tip: both branches' terminal joints give a tip, in the order of their names.
+  const auto all = load(armUrdf(true));
+  ASSERT_EQ(all->dof(), 4);
+  const std::vector<std::string> expected = {"j1", "j2", "slide", "slide2"};
+  for (int j = 0; j < all->dof(); ++j) EXPECT_EQ(all->jointName(j), expected[std::size_t(j)]);
+  EXPECT_EQ(all->jointKind(2), JointKind::Prismatic);
   const auto robot = load(armUrdf(true), {"tool"});
   ASSERT_EQ(robot->dof(), 2);
   // Each finger is held at its limit nearest zero: 0.01 m out along its axis.
