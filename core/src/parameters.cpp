@@ -13,11 +13,6 @@ ParameterSet::ParameterSet(const std::vector<ParameterSpec>& specs, std::string 
   }
 }
 
-bool ParameterSet::isDefault(const std::string& name) const {
-  auto it = where_.find(name);
-  return it != where_.end() && it->second == "default";
-}
-
 ParameterUnit ParameterSet::unit(const std::string& name) const {
   auto it = units_.find(name);
   return it == units_.end() ? ParameterUnit::None : it->second;

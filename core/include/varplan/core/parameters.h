@@ -34,8 +34,6 @@ class ParameterSet {
   void set(const std::string& name, ParameterValue value, std::string where);
 
   bool has(const std::string& name) const { return values_.count(name) != 0; }
-  /** \brief True while a value is its spec's default (not set by the problem or --set). */
-  bool isDefault(const std::string& name) const;
   /** \brief The unit its spec declares (None for values set without a spec). */
   ParameterUnit unit(const std::string& name) const;
   double getDouble(const std::string& name) const;
