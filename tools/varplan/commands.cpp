@@ -150,8 +150,9 @@ int checkPath(const Problem& problem, const Scene& scene, const std::string& fil
   const PathAudit audit = auditPath(problem, scene, readResultPath(file, "--path"));
   out << "path " << file << " (" << audit.points << " points) with " << scene.collision_plugin
       << ": certified least distance " << audit.certified << ", sampled every " << kAuditStep
-      << " rad (or m) " << audit.sampled << ", within limits " << (audit.within_limits ? "yes" : "NO")
-      << ", ends at start/goal " << (audit.exact_ends ? "yes" : "NO") << '\n';
+      << " rad (or m) " << audit.sampled << " (" << audit.closest << "), within limits "
+      << (audit.within_limits ? "yes" : "NO") << ", ends at start/goal " << (audit.exact_ends ? "yes" : "NO")
+      << '\n';
   out << (audit.free() ? "path free\n" : "PATH NOT FREE\n");
   return audit.free() && audit.exact_ends ? 0 : 1;
 }

@@ -31,7 +31,11 @@ PathAudit auditPath(const Problem& problem, const Scene& scene, const Path& raw)
   audit.certified = scene.checker->pathDistance(path).lower_bound;
   audit.sampled = std::numeric_limits<double>::infinity();
   for (const Configuration& q : densifyPath(path, kAuditStep)) {
-    audit.sampled = std::min(audit.sampled, scene.backend->distance(q).distance);
+    const DistanceResult d = scene.backend->distance(q);
+    if (d.distance < audit.sampled) {
+      audit.sampled = d.distance;
+      audit.closest = scene.backend->describe(d);
+    }
     audit.within_limits = audit.within_limits && scene.robot->withinLimits(q);
   }
   return audit;

@@ -14,6 +14,7 @@ struct PathAudit {
   std::size_t points = 0;
   double certified = 0.0;  ///< PathChecker's certified least distance
   double sampled = 0.0;    ///< least distance over samples kAuditStep apart in every joint
+  std::string closest;     ///< what realises `sampled`, in words (CollisionBackend::describe)
   bool within_limits = true;
   bool exact_ends = true;  ///< first and last points are the problem's start and goal, bit for bit
   bool free() const { return certified > 0.0 && sampled > 0.0 && within_limits; }
