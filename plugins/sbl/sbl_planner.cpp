@@ -193,6 +193,9 @@ class Search {
     }
     for (const Edge& e : edges) {
       if (edgeChecked(e)) continue;
+      // One edge can take long to certify; stop between edges so that the run loop
+      // reports the time limit near when it passes.
+      if (request_.termination.timedOut() || request_.termination.cancelled()) return false;
       if (!checker_.segmentFree(nodes_[e.a].q, nodes_[e.a].distance, nodes_[e.b].q, nodes_[e.b].distance)) {
         return reject(e, s, g);
       }
