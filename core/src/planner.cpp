@@ -46,7 +46,7 @@ PathSummary summarise(const Problem& problem, const Scene& scene, const Path& in
 /** Records a plugin's effective parameters in the problem's units (angles in angle_unit). */
 void recordParameters(const Problem& problem, const std::string& prefix, const ParameterSet& set,
                       PlanResult& result) {
-  const double to_problem = problem.angle_unit == AngleUnit::Degrees ? 180.0 / std::numbers::pi : 1.0;
+  const double to_problem = angleScale(problem);
   for (auto [name, value] : set.values()) {
     if (set.unit(name) == ParameterUnit::Angle) {
       if (auto* number = std::get_if<double>(&value)) *number *= to_problem;
