@@ -121,6 +121,9 @@ if(VARPLAN_BUILD_BENCHMARKS)
 endif()
 add_test(NAME bad_input.sbl_start_in_collision COMMAND ${expect} 2 "start_in_collision.yaml:4:8: start is in collision"
   $<TARGET_FILE:varplan> plan ${bad}/start_in_collision.yaml --quiet --set plugins.seed=sbl)
+add_test(NAME bad_input.sbl_nonpositive_rho COMMAND ${expect} 2 "--set seed_planner.sbl.rho=0: seed_planner.sbl.rho must be positive"
+  $<TARGET_FILE:varplan> plan ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --quiet
+  --set seed_planner.sbl.rho=0)
 add_test(NAME sbl.no_path_is_exit_one COMMAND ${expect} 1 "no_seed: seed planner sbl found no path .milestone_limit"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/separate_components.yaml)
 if(VARPLAN_BUILD_BENCHMARKS)

@@ -39,6 +39,13 @@ struct Milestone {
   std::vector<int> children;
 };
 
+/** rho, checked before the density grids (cells rho wide) are built from it. */
+double validRho(const ParameterSet& parameters) {
+  const double rho = parameters.getDouble("rho");
+  if (!(rho > 0.0)) throw InputError(parameters.where("rho"), "seed_planner.sbl.rho must be positive");
+  return rho;
+}
+
 /** One SBL search; every random draw comes from one generator seeded by rng_seed. */
 class Search {
  public:
@@ -48,11 +55,10 @@ class Search {
         checker_(request.checker),
         robot_(request.checker.robot()),
         rng_(request.rng_seed),
-        rho_(request.parameters.getDouble("rho")),
+        rho_(validRho(request.parameters)),
         max_milestones_(request.parameters.getInt("max_milestones")),
-        grids_{DensityGrid(projectionJoints(robot_), rho_), DensityGrid(projectionJoints(robot_), rho_)} {
-    if (!(rho_ > 0.0))
-      throw InputError(request.parameters.where("rho"), "seed_planner.sbl.rho must be positive");
+        widest_joints_(projectionJoints(robot_)),
+        grids_{DensityGrid(widest_joints_, rho_), DensityGrid(widest_joints_, rho_)} {
     if (max_milestones_ < 2) {
       throw InputError(request.parameters.where("max_milestones"),
                        "seed_planner.sbl.max_milestones must be >= 2");
@@ -102,7 +108,7 @@ class Search {
   void reproject() {
     const int n = robot_.dof();
     if (n <= kProjectedJoints) return;
-    std::vector<int> joints = projectionJoints(robot_);
+    std::vector<int> joints = widest_joints_;
     if (++reprojections_ % 2 == 1) {
       joints.resize(static_cast<std::size_t>(n));
       for (int j = 0; j < n; ++j) joints[j] = j;
@@ -278,6 +284,7 @@ class Search {
   std::mt19937_64 rng_;
   double rho_;
   std::int64_t max_milestones_;
+  std::vector<int> widest_joints_;  ///< the paper's projection: the two joints that sweep the most
   DensityGrid grids_[2];
   std::vector<Milestone> nodes_;
   std::vector<int> path_;
