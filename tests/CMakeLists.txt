@@ -1,17 +1,11 @@
 find_package(GTest REQUIRED)
 
-# The shared robots and benchmark problems beside the project (read-only, used in place).
-set(VARPLAN_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "The shared data folder (robots, MotionBenchMaker problems)")
-if(NOT EXISTS "${VARPLAN_SHARED_DATA_DIR}/robots/panda/panda.urdf")
-  message(FATAL_ERROR "VARPLAN_SHARED_DATA_DIR=${VARPLAN_SHARED_DATA_DIR} holds no robots/panda/panda.urdf")
-endif()
 include(GoogleTest)
 
 set(test_defs
   VARPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VARPLAN_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems"
-  VARPLAN_SHARED_DATA_DIR="${VARPLAN_SHARED_DATA_DIR}"
+  VARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VARPLAN_TEST_BROKEN_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/broken_plugins")
 
 # Libraries that claim to be plugins but are broken, for the loader's refusal tests.
@@ -166,12 +160,12 @@ add_test(NAME spatial.iiwa_shelf.bullet_checked_by_fcl
 # A MotionBenchMaker UR5 problem, imported at test time (the arm base 0.91 m up on its offset
 # joint), seeded by SBL (the wrist turns from one end of its range to the other: SBL needs
 # its grid to change projection here) and by OMPL.
-set(ur5_mbm ${VARPLAN_SHARED_DATA_DIR}/problems/mbm_vamp/ur5/table_pick_ur5)
+set(ur5_mbm ${PROJECT_SOURCE_DIR}/problems/mbm/ur5/table_pick_ur5)
 set(ur5 ${CMAKE_CURRENT_BINARY_DIR}/ur5_table_pick_0001.yaml)
 add_test(NAME spatial.import_moveit.ur5
   COMMAND $<TARGET_FILE:varplan> import-moveit ${ur5_mbm}/scene0001.yaml ${ur5_mbm}/request0001.yaml
-          --robot ${VARPLAN_SHARED_DATA_DIR}/robots/ur5_robotiq85/ur5.urdf
-          --srdf ${VARPLAN_SHARED_DATA_DIR}/robots/ur5_robotiq85/ur5.srdf -o ${ur5})
+          --robot ${PROJECT_SOURCE_DIR}/robots/ur5_robotiq85/ur5.urdf
+          --srdf ${PROJECT_SOURCE_DIR}/robots/ur5_robotiq85/ur5.srdf -o ${ur5})
 set_tests_properties(spatial.import_moveit.ur5 PROPERTIES FIXTURES_SETUP ur5_problem)
 add_test(NAME spatial.ur5_table_pick.bullet_checked_by_fcl
   COMMAND ${e2e} $<TARGET_FILE:varplan> ${ur5} bullet fcl --set seed_planner.time_limit=600)
@@ -179,13 +173,13 @@ add_test(NAME spatial.ur5_table_pick.ompl.bullet_checked_by_fcl
   COMMAND ${e2e} $<TARGET_FILE:varplan> ${ur5} bullet fcl --set plugins.seed=ompl --set seed_planner.time_limit=600)
 set_tests_properties(spatial.ur5_table_pick.bullet_checked_by_fcl spatial.ur5_table_pick.ompl.bullet_checked_by_fcl
   PROPERTIES FIXTURES_REQUIRED ur5_problem)
-# A MotionBenchMaker Panda problem, imported at test time from the shared data.
-set(mbm ${VARPLAN_SHARED_DATA_DIR}/problems/mbm_vamp/panda/table_pick_panda)
+# A bundled MotionBenchMaker Panda problem, imported at test time.
+set(mbm ${PROJECT_SOURCE_DIR}/problems/mbm/panda/table_pick_panda)
 set(panda ${CMAKE_CURRENT_BINARY_DIR}/panda_table_pick_0001.yaml)
 add_test(NAME spatial.import_moveit.panda
   COMMAND $<TARGET_FILE:varplan> import-moveit ${mbm}/scene0001.yaml ${mbm}/request0001.yaml
-          --robot ${VARPLAN_SHARED_DATA_DIR}/robots/panda/panda.urdf
-          --srdf ${VARPLAN_SHARED_DATA_DIR}/robots/panda/panda.srdf -o ${panda})
+          --robot ${PROJECT_SOURCE_DIR}/robots/panda/panda.urdf
+          --srdf ${PROJECT_SOURCE_DIR}/robots/panda/panda.srdf -o ${panda})
 set_tests_properties(spatial.import_moveit.panda PROPERTIES FIXTURES_SETUP panda_problem)
 foreach(pair "fcl;bullet" "bullet;fcl")
   list(GET pair 0 planner)

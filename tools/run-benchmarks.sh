@@ -14,7 +14,6 @@ if [ "$(id -u)" -eq 0 ]; then bash tools/install-deps.sh --figures; fi
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build/release -j2 > /dev/null
 varplan=build/release/bin/varplan
-data=../shared/data
 
 $varplan bench problems/planar/*.yaml --seeds 5 --time-limit 5 --quiet \
   --pipelines sbl+variational,ompl:RRTConnect+simplifyMax,ompl:SBL+simplifyMax,ompl:RRTConnect+variational,ompl:RRTstar,straight+smooth \
@@ -24,9 +23,9 @@ mkdir -p "$out/mbm"
 problems=()
 for kind in bookshelf_small bookshelf_tall bookshelf_thin box cage table_pick table_under_pick; do
   for n in 0001 0002; do
-    dir=$data/problems/mbm_vamp/panda/${kind}_panda
-    $varplan import-moveit "$dir/scene$n.yaml" "$dir/request$n.yaml" --robot "$data/robots/panda/panda.urdf" \
-      --srdf "$data/robots/panda/panda.srdf" -o "$out/mbm/${kind}_$n.yaml" > /dev/null
+    dir=problems/mbm/panda/${kind}_panda
+    $varplan import-moveit "$dir/scene$n.yaml" "$dir/request$n.yaml" --robot "robots/panda/panda.urdf" \
+      --srdf "robots/panda/panda.srdf" -o "$out/mbm/${kind}_$n.yaml" > /dev/null
     problems+=("$out/mbm/${kind}_$n.yaml")
   done
 done

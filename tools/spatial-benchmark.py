@@ -8,8 +8,8 @@ per problem and backend, then a summary: success rate, median length (rad), medi
 least distance (m) and median time per phase.
 
   tools/spatial-benchmark.py --varplan build/release/bin/varplan \\
-      --robot ../shared/data/robots/panda/panda.urdf --srdf ../shared/data/robots/panda/panda.srdf \\
-      ../shared/data/problems/mbm_vamp/panda
+      --robot robots/panda/panda.urdf --srdf robots/panda/panda.srdf \\
+      problems/mbm/panda
 """
 import argparse, glob, json, os, statistics, subprocess, sys, tempfile, time
 

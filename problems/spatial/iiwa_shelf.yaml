@@ -1,8 +1,8 @@
-# The KUKA LBR iiwa 14 R820 of ../shared/data (URDF, SRDF and collision meshes used in
-# place) reaches into the lower bay of the bundled shelf from beside the table.
+# The KUKA LBR iiwa 14 R820 (robots/kuka_iiwa14: URDF, SRDF and collision meshes with
+# their licence) reaches into the lower bay of the bundled shelf from beside the table.
 format_version: 1
-robot: ../../../shared/data/robots/kuka_iiwa14/lbr_iiwa_14_r820.urdf
-srdf: ../../../shared/data/robots/kuka_iiwa14/lbr_iiwa_14_r820.srdf
+robot: ../../robots/kuka_iiwa14/lbr_iiwa_14_r820.urdf
+srdf: ../../robots/kuka_iiwa14/lbr_iiwa_14_r820.srdf
 world: ../../worlds/spatial/shelf_and_post.yaml
 angle_unit: rad
 start: [-1.4, 0.5, 0, -1.2, 0, 0.9, 0]

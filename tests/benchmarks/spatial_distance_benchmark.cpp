@@ -23,8 +23,8 @@ struct PandaScene {
 
   PandaScene() {
     registry.loadFrom(PluginRegistry::defaultSearchPath());
-    const std::string data = VARPLAN_SHARED_DATA_DIR;
-    const std::string problems = data + "/problems/mbm_vamp/panda/bookshelf_small_panda/";
+    const std::string data = VARPLAN_SOURCE_DIR;
+    const std::string problems = data + "/problems/mbm/panda/bookshelf_small_panda/";
     RobotSource source;
     source.file = data + "/robots/panda/panda.urdf";
     source.srdf = data + "/robots/panda/panda.srdf";

@@ -16,7 +16,7 @@ namespace varplan::test {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kData = VARPLAN_SHARED_DATA_DIR;
+const std::string kData = VARPLAN_SOURCE_DIR;
 
 const PluginRegistry& registry() {
   return installedPlugins();
@@ -33,7 +33,7 @@ void write(const fs::path& file, const std::string& text) {
 }
 
 TEST(MoveItImport, ComposesObjectPosesAndMatchesJointsByName) {
-  const std::string folder = kData + "/problems/mbm_vamp/ur5/table_pick_ur5/";
+  const std::string folder = kData + "/problems/mbm/ur5/table_pick_ur5/";
   RobotSource source;
   source.file = kData + "/robots/ur5_robotiq85/ur5.urdf";
   const auto robot = registry().createRobotModel("urdf", source);
@@ -69,7 +69,7 @@ TEST(MoveItImport, ComposesObjectPosesAndMatchesJointsByName) {
 }
 
 TEST(MoveItImport, AMissingJointIsAnErrorNamingTheRequest) {
-  const std::string folder = kData + "/problems/mbm_vamp/panda/cage_panda/";
+  const std::string folder = kData + "/problems/mbm/panda/cage_panda/";
   std::ifstream in(folder + "request0001.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto at = text.find("panda_joint4");

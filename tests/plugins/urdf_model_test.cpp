@@ -155,8 +155,8 @@ TEST(UrdfModel, ABranchedRobotWithoutATipMovesEveryJointAndWithOneHoldsTheOthers
 
 TEST(UrdfModel, LoadsThePandaWithItsLimitsAndMeshes) {
   RobotSource source;
-  source.file = VARPLAN_SHARED_DATA_DIR "/robots/panda/panda.urdf";
-  source.srdf = VARPLAN_SHARED_DATA_DIR "/robots/panda/panda.srdf";
+  source.file = VARPLAN_SOURCE_DIR "/robots/panda/panda.urdf";
+  source.srdf = VARPLAN_SOURCE_DIR "/robots/panda/panda.srdf";
   const auto robot = urdf::loadUrdf(source);
   ASSERT_EQ(robot->dof(), 7);
   for (int j = 0; j < 7; ++j) EXPECT_EQ(robot->jointName(j), "panda_joint" + std::to_string(j + 1));
