@@ -128,7 +128,7 @@ if(VARPLAN_BUILD_BENCHMARKS)
   add_dependencies(relaxation_benchmark varplan_plugins)
   add_executable(spatial_distance_benchmark benchmarks/spatial_distance_benchmark.cpp)
   target_compile_definitions(spatial_distance_benchmark PRIVATE ${test_defs})
-  target_link_libraries(spatial_distance_benchmark PRIVATE varplan_core benchmark::benchmark)
+  target_link_libraries(spatial_distance_benchmark PRIVATE varplan_cli benchmark::benchmark)
   add_dependencies(spatial_distance_benchmark varplan_plugins)
 endif()
 

@@ -9,7 +9,9 @@ add_library(varplan_cli STATIC
   varplan/compare_command.cpp
   varplan/import_command.cpp
   varplan/path_audit.cpp
-  varplan/bench_command.cpp)
+  varplan/bench_command.cpp
+  varplan/moveit_import.cpp
+  varplan/backend_comparison.cpp)
 target_include_directories(varplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(varplan_cli PUBLIC varplan_core nlohmann_json::nlohmann_json CLI11::CLI11)
 

@@ -2,7 +2,7 @@
 // and the plugins are still chosen by name from the registry.
 #include <iostream>
 
-#include "varplan/core/planner.h"
+#include "varplan/pipeline/planner.h"
 
 int main() {
   varplan::PluginRegistry registry;

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "varplan/core/part_backend.h"
+#include "varplan/kit/spatial/part_backend.h"
 
 namespace fcl {
 template <typename S>

@@ -13,9 +13,9 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/plugin_api.h"
-#include "varplan/core/relaxation.h"
+#include "varplan/kit/solver/relaxation.h"
+#include "varplan/plugin/errors.h"
+#include "varplan/plugin/plugin_api.h"
 
 namespace varplan {
 namespace {

@@ -3,9 +3,9 @@
 // the second BVP solver, to compare against KINSOL on the same problems.
 #include <Eigen/SparseLU>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/plugin_api.h"
-#include "varplan/core/relaxation.h"
+#include "varplan/kit/solver/relaxation.h"
+#include "varplan/plugin/errors.h"
+#include "varplan/plugin/plugin_api.h"
 
 namespace varplan {
 namespace {

@@ -29,7 +29,7 @@
 #include <mutex>
 #include <numbers>
 
-#include "varplan/core/errors.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::ompl_seed {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "varplan/core/seed_planner.h"
+#include "varplan/plugin/seed_planner.h"
 
 namespace varplan::ompl_seed {
 

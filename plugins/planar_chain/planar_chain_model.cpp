@@ -5,8 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/yaml_fields.h"
+#include "varplan/kit/loading/yaml_fields.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::planar_chain {
 

@@ -1,8 +1,8 @@
 #include "planar_chain_model.h"
-#include "varplan/core/plugin_api.h"
+#include "varplan/plugin/plugin_api.h"
 
 VARPLAN_REGISTER_PLUGINS(registrar) {
   registrar.addRobotModel("planar_chain",
                           "planar chain of rectangular links with revolute joints (contract robot file)",
-                          &varplan::planar_chain::loadPlanarChain);
+                          {{".yaml", ".yml"}, "planar_polygon"}, &varplan::planar_chain::loadPlanarChain);
 }

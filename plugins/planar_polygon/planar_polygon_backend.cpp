@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/planar_geometry.h"
+#include "varplan/kit/planar/planar_geometry.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::planar_polygon {
 namespace {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "convex_distance.h"
-#include "varplan/core/collision_backend.h"
+#include "varplan/plugin/collision_backend.h"
 
 namespace varplan::planar_polygon {
 

@@ -1,5 +1,5 @@
 #include "planar_polygon_backend.h"
-#include "varplan/core/plugin_api.h"
+#include "varplan/plugin/plugin_api.h"
 
 VARPLAN_REGISTER_PLUGINS(registrar) {
   registrar.addCollisionBackend(

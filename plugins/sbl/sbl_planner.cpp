@@ -7,7 +7,7 @@
 #include <random>
 
 #include "density_grid.h"
-#include "varplan/core/errors.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::sbl {
 namespace {

@@ -8,7 +8,7 @@
  */
 #include <vector>
 
-#include "varplan/core/seed_planner.h"
+#include "varplan/plugin/seed_planner.h"
 
 namespace varplan::sbl {
 

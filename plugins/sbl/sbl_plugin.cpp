@@ -1,5 +1,5 @@
 #include "sbl_planner.h"
-#include "varplan/core/plugin_api.h"
+#include "varplan/plugin/plugin_api.h"
 
 VARPLAN_REGISTER_PLUGINS(registrar) {
   registrar.addSeedPlanner(

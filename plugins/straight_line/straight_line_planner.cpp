@@ -1,8 +1,8 @@
 // The straight joint-space segment from start to goal, resampled: the paper's
 // suggested initial guess for later work, and a baseline for tests.
-#include "varplan/core/errors.h"
-#include "varplan/core/path_utils.h"
-#include "varplan/core/plugin_api.h"
+#include "varplan/plugin/errors.h"
+#include "varplan/plugin/path_utils.h"
+#include "varplan/plugin/plugin_api.h"
 
 namespace varplan {
 namespace {

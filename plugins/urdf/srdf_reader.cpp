@@ -1,6 +1,6 @@
 #include "srdf_reader.h"
 
-#include "varplan/core/errors.h"
+#include "varplan/plugin/errors.h"
 #include "xml_document.h"
 
 namespace varplan::urdf {

@@ -10,8 +10,8 @@
 #include "mesh_loader.h"
 #include "srdf_reader.h"
 #include "urdf_model.h"
-#include "varplan/core/bounding_box.h"
-#include "varplan/core/errors.h"
+#include "varplan/kit/spatial/bounding_box.h"
+#include "varplan/plugin/errors.h"
 #include "xml_document.h"
 
 namespace varplan::urdf {

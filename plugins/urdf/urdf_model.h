@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "varplan/core/plugin_registry.h"
-#include "varplan/core/robot_model.h"
+#include "varplan/plugin/plugin_registry.h"
+#include "varplan/plugin/robot_model.h"
 
 namespace varplan::urdf {
 

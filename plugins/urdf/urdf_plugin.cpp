@@ -1,10 +1,10 @@
 #include "urdf_model.h"
-#include "varplan/core/plugin_api.h"
+#include "varplan/plugin/plugin_api.h"
 
 VARPLAN_REGISTER_PLUGINS(registrar) {
   registrar.addRobotModel(
       "urdf",
       "URDF robot (urdfdom): revolute, continuous and prismatic joints to the tip link(s), "
       "box/cylinder/sphere/mesh collision geometry, SRDF disabled pairs",
-      &varplan::urdf::loadUrdf);
+      {{".urdf", ".xml"}, "fcl"}, &varplan::urdf::loadUrdf);
 }

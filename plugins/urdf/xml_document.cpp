@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "varplan/core/errors.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::urdf {
 

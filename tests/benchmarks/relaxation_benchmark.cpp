@@ -10,9 +10,9 @@
 #include <numbers>
 
 #include "support/planar_fixtures.h"
-#include "varplan/core/path_utils.h"
-#include "varplan/core/plugin_registry.h"
-#include "varplan/core/variational.h"
+#include "varplan/pipeline/variational.h"
+#include "varplan/plugin/path_utils.h"
+#include "varplan/plugin/plugin_registry.h"
 
 namespace varplan::test {
 namespace {

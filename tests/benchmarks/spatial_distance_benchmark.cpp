@@ -6,8 +6,9 @@
 #include <fstream>
 #include <random>
 
-#include "varplan/core/moveit_import.h"
-#include "varplan/core/problem.h"
+#include "varplan/moveit_import.h"
+#include "varplan/pipeline/problem.h"
+#include "varplan/plugin/plugin_registry.h"
 
 namespace varplan::test {
 namespace {

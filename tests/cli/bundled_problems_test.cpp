@@ -8,7 +8,7 @@
 
 #include "planar_chain_model.h"
 #include "support/independent_check.h"
-#include "varplan/core/planner.h"
+#include "varplan/pipeline/planner.h"
 
 namespace varplan::test {
 namespace {

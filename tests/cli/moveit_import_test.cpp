@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/moveit_import.h"
-#include "varplan/core/problem.h"
+#include "varplan/moveit_import.h"
+#include "varplan/pipeline/problem.h"
+#include "varplan/plugin/errors.h"
 
 #include "support/installed_plugins.h"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "varplan/core/multi_start.h"
+#include "varplan/pipeline/multi_start.h"
 
 #include "support/installed_plugins.h"
 

@@ -1,6 +1,6 @@
 // The certified continuous check: collisions between free samples are found, and the
 // certified least distance brackets a dense sampling of the true one.
-#include "varplan/core/path_checker.h"
+#include "varplan/plugin/path_checker.h"
 
 #include <gtest/gtest.h>
 

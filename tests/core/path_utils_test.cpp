@@ -1,4 +1,4 @@
-#include "varplan/core/path_utils.h"
+#include "varplan/plugin/path_utils.h"
 
 #include <gtest/gtest.h>
 

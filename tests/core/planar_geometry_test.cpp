@@ -1,4 +1,4 @@
-#include "varplan/core/planar_geometry.h"
+#include "varplan/kit/planar/planar_geometry.h"
 
 #include <gtest/gtest.h>
 

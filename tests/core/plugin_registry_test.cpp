@@ -1,10 +1,10 @@
 // Loading plugins by name from the build tree, and refusing broken ones with reasons.
-#include "varplan/core/plugin_registry.h"
+#include "varplan/plugin/plugin_registry.h"
 
 #include <gtest/gtest.h>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/planner.h"
+#include "varplan/pipeline/planner.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan {
 namespace {

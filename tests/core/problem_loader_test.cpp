@@ -1,10 +1,11 @@
 // Problem files: defaults, --set overrides, and errors that name file, line and key.
-#include "varplan/core/problem.h"
+#include "varplan/pipeline/problem.h"
 
 #include <gtest/gtest.h>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/planner.h"
+#include "support/installed_plugins.h"
+#include "varplan/pipeline/planner.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan {
 namespace {
@@ -22,15 +23,17 @@ std::string errorOf(const std::string& file, const std::vector<std::string>& set
 
 TEST(ProblemLoader, ReadsTheFileAndAppliesDefaults) {
   const Problem problem = loadProblem(kGood);
-  EXPECT_EQ(problem.plugins.robot, "planar_chain");        // from the .yaml robot file
-  EXPECT_EQ(problem.plugins.collision, "planar_polygon");  // the planar default
+  EXPECT_TRUE(problem.plugins.robot.empty());  // chosen from the robot file by the registry
+  const PluginSelection selected = selectPlugins(problem, test::installedPlugins());
+  EXPECT_EQ(selected.robot, "planar_chain");        // it reads .yaml robot files
+  EXPECT_EQ(selected.collision, "planar_polygon");  // and names this backend as its default
   EXPECT_EQ(problem.plugins.seed, "straight_line");
   EXPECT_EQ(problem.angle_unit, AngleUnit::Degrees);
   EXPECT_EQ(problem.start, (std::vector<double>{-90, 0}));
   EXPECT_EQ(problem.world.obstacles.size(), 1u);
   ASSERT_TRUE(problem.world.bounds.has_value());
   EXPECT_DOUBLE_EQ(problem.variational.c1, 1e30);
-  EXPECT_EQ(problem.variational.formulation, "penalty");
+  EXPECT_EQ(problem.variational.formulation, Formulation::Penalty);
 }
 
 TEST(ProblemLoader, OverridesReachAnyDepth) {
@@ -38,7 +41,7 @@ TEST(ProblemLoader, OverridesReachAnyDepth) {
                                               "seed_planner.straight_line.points=7", "angle_unit=rad"});
   EXPECT_DOUBLE_EQ(problem.variational.c1, 1e15);
   EXPECT_EQ(problem.goal, (std::vector<double>{-10, 25}));
-  EXPECT_EQ(problem.seed_planner_sections.at("straight_line")["points"].as<int>(), 7);
+  EXPECT_EQ(problem.seed_planner_sections.at("straight_line").at("points").yaml, "7");
   EXPECT_EQ(problem.angle_unit, AngleUnit::Radians);
 }
 

@@ -7,8 +7,8 @@
 
 #include "planar_chain_model.h"
 #include "support/independent_check.h"
-#include "varplan/core/planner.h"
-#include "varplan/core/variational.h"
+#include "varplan/pipeline/planner.h"
+#include "varplan/pipeline/variational.h"
 
 #include "support/installed_plugins.h"
 

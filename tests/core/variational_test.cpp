@@ -1,7 +1,7 @@
 // The variational BVP: the potential's derivatives, the finite-difference residual by
 // hand, its Jacobian against finite differences, and every BVP solver plugin on a
 // problem with a known solution and on one whose iterates are refused.
-#include "varplan/core/variational.h"
+#include "varplan/pipeline/variational.h"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include <random>
 
 #include "support/planar_fixtures.h"
-#include "varplan/core/finite_difference_equations.h"
-#include "varplan/core/path_utils.h"
-#include "varplan/core/plugin_registry.h"
+#include "varplan/kit/solver/finite_difference_equations.h"
+#include "varplan/plugin/path_utils.h"
+#include "varplan/plugin/plugin_registry.h"
 
 #include "support/installed_plugins.h"
 

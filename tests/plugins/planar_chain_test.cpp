@@ -8,7 +8,7 @@
 #include <random>
 
 #include "support/planar_fixtures.h"
-#include "varplan/core/errors.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::test {
 namespace {

@@ -6,8 +6,8 @@
 #include <random>
 
 #include "support/spatial_fixtures.h"
-#include "varplan/core/planar_extrusion.h"
-#include "varplan/core/problem.h"
+#include "varplan/kit/spatial/planar_extrusion.h"
+#include "varplan/pipeline/problem.h"
 
 #include "support/installed_plugins.h"
 

@@ -6,8 +6,8 @@
 #include <random>
 
 #include "urdf_model.h"
-#include "varplan/core/bounding_box.h"
-#include "varplan/core/errors.h"
+#include "varplan/kit/spatial/bounding_box.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::test {
 namespace {

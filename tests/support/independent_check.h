@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 
 #include "planar_chain_model.h"
-#include "varplan/core/geometry.h"
+#include "varplan/plugin/geometry.h"
 
 namespace varplan::test {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Every plugin the build produced, loaded once per test process.
-#include "varplan/core/plugin_registry.h"
+#include "varplan/plugin/plugin_registry.h"
 
 namespace varplan::test {
 

@@ -3,8 +3,8 @@
 // distances to a fixed obstacle are hand-computable functions of q.
 #include <string>
 
-#include "varplan/core/geometry.h"
-#include "varplan/core/plugin_registry.h"
+#include "varplan/plugin/geometry.h"
+#include "varplan/plugin/plugin_registry.h"
 
 namespace varplan::test {
 

@@ -16,10 +16,10 @@
 #include <map>
 #include <sstream>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/path_utils.h"
 #include "varplan/guarded.h"
 #include "varplan/path_audit.h"
+#include "varplan/plugin/errors.h"
+#include "varplan/plugin/path_utils.h"
 #include "varplan/spatial_commands.h"
 
 extern char** environ;

@@ -5,10 +5,10 @@
 #include <fstream>
 #include <iomanip>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/path_utils.h"
 #include "varplan/guarded.h"
 #include "varplan/path_audit.h"
+#include "varplan/plugin/errors.h"
+#include "varplan/plugin/path_utils.h"
 #include "varplan/result_json.h"
 #include "varplan/spatial_commands.h"
 #include "varplan/svg_writer.h"
@@ -167,12 +167,12 @@ int runCheck(const std::string& file, const std::vector<std::string>& sets, cons
     const Scene scene = buildScene(problem, registry);
     const CheckReport report = checkEndpoints(problem, scene);
     out << file << ": " << scene.robot->dof() << " joints, " << problem.world.obstacles.size()
-        << " obstacles, plugins " << problem.plugins.robot << '/' << problem.plugins.collision << '/'
+        << " obstacles, plugins " << scene.robot_plugin << '/' << scene.collision_plugin << '/'
         << problem.plugins.seed << '/' << problem.plugins.solver << '\n';
     printEndpoint(report.start, *scene.backend, out);
     printEndpoint(report.goal, *scene.backend, out);
     if (!report.ok()) {
-      err << "varplan: error: " << problem.locator.whereRemembered(report.failedKey()) << ": "
+      err << "varplan: error: " << problem.where(report.failedKey()) << ": "
           << report.problemDescription(*scene.backend) << '\n';
       return 2;
     }

@@ -5,11 +5,11 @@
 #include <iomanip>
 #include <sstream>
 
-#include "varplan/core/backend_comparison.h"
-#include "varplan/core/errors.h"
-#include "varplan/core/path_utils.h"
-#include "varplan/core/planner.h"
+#include "varplan/backend_comparison.h"
 #include "varplan/guarded.h"
+#include "varplan/pipeline/planner.h"
+#include "varplan/plugin/errors.h"
+#include "varplan/plugin/path_utils.h"
 #include "varplan/spatial_commands.h"
 
 namespace varplan::cli {
@@ -73,7 +73,7 @@ int runCompareBackends(const CompareArguments& args, std::ostream& out, std::ost
     report["problem"] = args.problem;
     report["backends"] = names;
     out << "compare-backends " << args.problem << ": " << comparison.samples.size() << " configurations ("
-        << along.size() << " along the " << problem.plugins.collision << " plan, " << args.samples
+        << along.size() << " along the " << reference.plugins.collision << " plan, " << args.samples
         << " random)\n\nquery time per backend (median):\n";
     for (std::size_t k = 0; k < names.size(); ++k) {
       out << "  " << std::left << std::setw(16) << names[k] << std::right << std::fixed

@@ -3,7 +3,7 @@
 #include <exception>
 #include <ostream>
 
-#include "varplan/core/errors.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::cli {
 

@@ -1,9 +1,9 @@
 #include <fstream>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/moveit_import.h"
-#include "varplan/core/plugin_registry.h"
 #include "varplan/guarded.h"
+#include "varplan/moveit_import.h"
+#include "varplan/plugin/errors.h"
+#include "varplan/plugin/plugin_registry.h"
 #include "varplan/spatial_commands.h"
 
 namespace varplan::cli {

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <limits>
 
-#include "varplan/core/errors.h"
-#include "varplan/core/path_utils.h"
+#include "varplan/plugin/errors.h"
+#include "varplan/plugin/path_utils.h"
 
 namespace varplan::cli {
 

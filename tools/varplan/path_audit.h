@@ -3,7 +3,7 @@
 // not rely on the certificate, joint limits and exact end points.
 #include <string>
 
-#include "varplan/core/planner.h"
+#include "varplan/pipeline/planner.h"
 
 namespace varplan::cli {
 

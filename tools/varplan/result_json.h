@@ -2,8 +2,8 @@
 // The contract's result JSON of `varplan plan`.
 #include <nlohmann/json.hpp>
 
-#include "varplan/core/multi_start.h"
-#include "varplan/core/planner.h"
+#include "varplan/pipeline/multi_start.h"
+#include "varplan/pipeline/planner.h"
 
 namespace varplan::cli {
 

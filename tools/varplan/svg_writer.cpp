@@ -4,7 +4,7 @@
 #include <limits>
 #include <sstream>
 
-#include "varplan/core/errors.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::cli {
 namespace {

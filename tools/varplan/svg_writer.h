@@ -2,7 +2,7 @@
 // An SVG picture of a planar plan: obstacles, end-effector paths, robot poses.
 #include <string>
 
-#include "varplan/core/planner.h"
+#include "varplan/pipeline/planner.h"
 
 namespace varplan::cli {
 

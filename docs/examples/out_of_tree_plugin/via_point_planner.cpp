@@ -1,8 +1,8 @@
 // An example seed planner: start -> a user-given via configuration -> goal, each
 // segment certified by the core's continuous check.
-#include <varplan/core/errors.h>
-#include <varplan/core/path_utils.h>
-#include <varplan/core/plugin_api.h>
+#include <varplan/plugin/errors.h>
+#include <varplan/plugin/path_utils.h>
+#include <varplan/plugin/plugin_api.h>
 
 namespace {
 

@@ -1,0 +1,52 @@
+#pragma once
+/** \file
+ * \brief The pair loop of 3D backends: bounding-box lower bounds first, exact queries
+ *  in order of those bounds, stopping as soon as no remaining pair can be closer.
+ */
+#include <functional>
+#include <limits>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "varplan/kit/spatial/bounding_box.h"
+#include "varplan/plugin/collision_backend.h"
+
+namespace varplan {
+
+/** \brief The robot's collision bodies split into the pieces a backend queries
+ *  (a concave polygon into convex prisms, say), flattened, with the piece pairs that
+ *  selfCollisionPairs() asks for. */
+struct RobotPartIndex {
+  struct Part {
+    BodyRef body;  ///< kind RobotLink: index = link, body = within the link
+    int piece;     ///< within the body
+  };
+  std::vector<Part> parts;
+  std::vector<std::pair<int, int>> self_pairs;  ///< indices into parts
+  /** \param pieces how many pieces a body has (nullptr: one each). */
+  explicit RobotPartIndex(const RobotModel& robot,
+                          const std::function<int(const BodyRef&)>& pieces = nullptr);
+};
+
+/** \brief One candidate: robot part `a` against obstacle part `b` (self false) or robot part `b`. */
+struct CandidatePair {
+  int a;
+  int b;
+  bool self;
+};
+
+/** \brief Least distance over robot-obstacle and self pairs.
+ *
+ * `exact(pair)` returns the padded signed distance of one pair with its witnesses.
+ * Pairs are visited in increasing order of their box gap (less the padding); the search
+ * stops when the next gap is no smaller than the best distance, or when the best is at
+ * or below stop_at; pairs whose gap exceeds ignore_above are never visited. The result
+ * has distance +inf when no pair was visited. */
+DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vector<Aabb>& obstacle_boxes,
+                           const std::vector<std::pair<int, int>>& self_pairs, double padding,
+                           const std::function<DistanceResult(const CandidatePair&)>& exact,
+                           double stop_at = -std::numeric_limits<double>::infinity(),
+                           double ignore_above = std::numeric_limits<double>::infinity());
+
+}  // namespace varplan

@@ -1,0 +1,22 @@
+#pragma once
+/** \file
+ * \brief The choices of the variational method that a problem file names: the form of the
+ *  Euler-Lagrange equation and the potential.
+ */
+#include <optional>
+#include <string>
+
+namespace varplan {
+
+/** \brief paper: W q'' = -dP/dq, the paper's sign; penalty: W q'' = +dP/dq (docs/variational.md). */
+enum class Formulation { Paper, Penalty };
+/** \brief paper: P = c1 exp(-c2 (d/d0)^2); smooth: a C1 penalty growing with penetration depth. */
+enum class PotentialKind { Paper, Smooth };
+
+/** \brief The problem file's words: "paper", "penalty"; "paper", "smooth". */
+std::string toString(Formulation formulation);
+std::string toString(PotentialKind potential);
+std::optional<Formulation> parseFormulation(const std::string& word);
+std::optional<PotentialKind> parsePotential(const std::string& word);
+
+}  // namespace varplan

@@ -1,0 +1,98 @@
+#pragma once
+/** \file
+ * \brief A planning problem, as the problem file of the contract describes it.
+ */
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "varplan/pipeline/method.h"
+#include "varplan/plugin/geometry.h"
+#include "varplan/plugin/robot_model.h"
+#include "varplan/plugin/types.h"
+
+namespace varplan {
+
+inline constexpr int kFormatVersion = 1;
+
+/** \brief Plugin names by kind; an empty robot or collision name means "chosen from the robot file". */
+struct PluginSelection {
+  std::string robot;
+  std::string collision;
+  std::string seed = "sbl";
+  std::string solver = "kinsol";  ///< "none": return the seed, optimise nothing
+};
+
+/** \brief Parameters of the variational optimisation (contract section `variational`). */
+struct VariationalOptions {
+  double c1 = 1.0e30;        ///< paper value (Section 3)
+  double c2 = 1.0;           ///< paper value
+  std::optional<double> d0;  ///< unset: 0.1 for planar robots (paper, cm), 0.001 for URDF (m)
+  int max_iterations = 100;
+  double tolerance = 1.0e-6;
+  std::vector<double> weights;  ///< diagonal of W; empty: identity
+  int mesh_points = 0;          ///< 0: keep the seed's milestones
+  /** penalty (W q'' = +dP/dq) is the default: measured shorter or as short with more clearance
+   *  than paper on the bundled cases (docs/variational.md). */
+  Formulation formulation = Formulation::Penalty;
+  PotentialKind potential = PotentialKind::Paper;
+};
+
+struct MultiStartOptions {
+  int seeds = 1;
+  int threads = 0;
+  double time_budget = 0.0;
+};
+
+/** \brief One key of a plugin's problem-file section, kept as YAML text until the plugin is
+ *  selected and the key's declared type and range are known. */
+struct RawParameter {
+  std::string yaml;       ///< the value, as YAML text
+  std::string where;      ///< where the value was read: "file:line:column" or the --set argument
+  std::string key_where;  ///< where the key was read (for unknown keys)
+};
+/** \brief A plugin's problem-file section (`seed_planner.<name>`, `bvp_solver.<name>`), by key. */
+using PluginSection = std::map<std::string, RawParameter>;
+
+/** \brief Everything a problem file says, loaded and checked, with defaults applied. */
+struct Problem {
+  std::filesystem::path file;  ///< empty for problems built in code
+  int format_version = kFormatVersion;
+  RobotSource robot;
+  std::filesystem::path world_file;
+  World world;
+  AngleUnit angle_unit = AngleUnit::Degrees;
+  std::vector<double> start;  ///< verbatim, in angle_unit (metres for prismatic joints)
+  std::vector<double> goal;
+  double padding = 0.0;
+  PluginSelection plugins;
+  std::uint64_t rng_seed = 1;
+  double time_limit = 30.0;  ///< seconds, for seed planners
+  /** Plugin sections (seed_planner.<name>, bvp_solver.<name>), validated when selected. */
+  std::map<std::string, PluginSection> seed_planner_sections;
+  std::map<std::string, PluginSection> bvp_solver_sections;
+  VariationalOptions variational;
+  MultiStartOptions multi_start;
+  /** Where top-level and plugin keys were read ("file:line:column" or a --set argument),
+   *  for errors found after loading. */
+  std::map<std::string, std::string> key_locations;
+
+  /** \brief Where a key was read; the problem file alone if it was not recorded. */
+  std::string where(const std::string& dotted_path) const;
+};
+
+/** \brief Reads a problem file and the files it names, applying `--set` overrides
+ *  ("section.key=value", value a YAML flow value). Throws InputError naming file,
+ *  line and key (or the --set argument) for anything invalid or unknown. */
+Problem loadProblem(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+/** \brief Reads a planar or spatial world file (chosen by its keys). */
+World loadWorld(const std::filesystem::path& file);
+
+/** \brief The robot-model plugin a robot file needs: "urdf" for .urdf/.xml, else "planar_chain". */
+std::string defaultRobotPlugin(const std::filesystem::path& robot_file);
+
+}  // namespace varplan

@@ -1,0 +1,97 @@
+#pragma once
+/** \file
+ * \brief The collision-backend interface: collision, signed distance, witnesses, gradient.
+ */
+#include <string>
+#include <vector>
+
+#include "varplan/plugin/geometry.h"
+#include "varplan/plugin/robot_model.h"
+
+namespace varplan {
+
+/** \brief Names one body: a robot link's body, an obstacle, or the workspace bounds. */
+struct BodyRef {
+  enum class Kind { None, RobotLink, Obstacle, Bounds };
+  Kind kind = Kind::None;
+  int index = -1;  ///< link index (RobotLink) or obstacle index (Obstacle)
+  int body = 0;    ///< body index within the link
+};
+
+/** \brief The least distance at one configuration and what realises it.
+ *
+ * body_a is always a robot body. normal is the unit direction in which moving
+ * point_a (with body_b held) increases the distance; for separated bodies it is
+ * (point_a - point_b) / |point_a - point_b|.
+ */
+struct DistanceResult {
+  double distance = 0.0;    ///< signed: < 0 is penetration depth (where depth_known)
+  bool depth_known = true;  ///< false: the backend reports 0 for any overlap
+  BodyRef body_a;
+  BodyRef body_b;
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  ///< world frame
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();  ///< world frame
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  Eigen::VectorXd gradient;  ///< dd/dq, filled when requested
+};
+
+/** \brief Options common to every collision backend. */
+struct CollisionOptions {
+  double padding = 0.0;  ///< added around every robot body (the paper's tolerance width)
+};
+
+/** \brief Distance queries between a robot model and a world.
+ *
+ * Immutable after construction; queries are const and thread-safe. The robot
+ * model must outlive the backend. Public methods validate the configuration and
+ * then call the protected hooks that each backend implements.
+ */
+class CollisionBackend {
+ public:
+  virtual ~CollisionBackend();
+  CollisionBackend(const CollisionBackend&) = delete;
+  CollisionBackend& operator=(const CollisionBackend&) = delete;
+
+  /** \brief Least signed distance over robot-obstacle, robot-bounds and checked self pairs. */
+  DistanceResult distance(const Configuration& q, bool with_gradient = false) const;
+  /** \brief Whether any checked pair touches or overlaps (distance <= 0). */
+  bool inCollision(const Configuration& q) const;
+
+  const RobotModel& robot() const { return robot_; }
+  const World& world() const { return world_; }
+  const CollisionOptions& options() const { return options_; }
+  /** \brief Short name of the backend ("planar_polygon", ...). */
+  virtual std::string name() const = 0;
+  /** \brief How this backend models a shape when not exactly ("convex hull of the mesh");
+   *  empty when exact. */
+  virtual std::string approximationOf(const Shape& shape) const;
+  /** \brief What realises a result, in words: "forearm_link to obstacle 3 (table)", then
+   *  how this backend approximates those bodies ("; bullet models forearm_link by the
+   *  convex hull of the mesh"), so that a collision one backend reports and another does
+   *  not explains itself. */
+  std::string describe(const DistanceResult& result) const;
+  /** \brief The shape of a robot body or obstacle; nullptr for the bounds or nothing. */
+  const Shape* shapeOf(const BodyRef& ref) const;
+
+ protected:
+  CollisionBackend(const RobotModel& robot, World world, CollisionOptions options);
+
+  /** \brief Least distance, given the link poses of q; gradient is left to the caller. */
+  virtual DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const = 0;
+  /** \brief Boolean check; backends may override with an early-exit test. */
+  virtual bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const;
+
+ private:
+  void validate(const Configuration& q) const;
+
+  const RobotModel& robot_;
+  World world_;
+  CollisionOptions options_;
+};
+
+/** \brief dd/dq from the witness points, the normal and the links' point Jacobians:
+ *  n^T (J_a(p_a) - J_b(p_b)), with J_b = 0 for obstacles and bounds. */
+Eigen::VectorXd distanceGradient(const RobotModel& robot, const Configuration& q,
+                                 const DistanceResult& result);
+
+}  // namespace varplan

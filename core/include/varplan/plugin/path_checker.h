@@ -1,0 +1,75 @@
+#pragma once
+/** \file
+ * \brief Validity of configurations and certified continuous checks of paths.
+ */
+#include <cstddef>
+
+#include "varplan/plugin/collision_backend.h"
+#include "varplan/plugin/robot_model.h"
+
+namespace varplan {
+
+/** \brief The least distance along a segment or path, certified from below. */
+struct ContinuousDistance {
+  double lower_bound = 0.0;  ///< the true minimum is >= this
+  double upper_bound = 0.0;  ///< the least distance actually sampled
+  Configuration argmin;      ///< where upper_bound was sampled
+  std::size_t segment = 0;   ///< index of the segment (for paths)
+  std::size_t evaluations = 0;
+  bool collides() const { return upper_bound <= 0.0; }
+};
+
+/** \brief Answers "is q valid", "is this segment free" and "how close does this path come".
+ *
+ * Continuous checks rest on a Lipschitz bound: along the segment a + t (b - a),
+ * no body point moves faster than R = sum_j r_j |b_j - a_j| (RobotModel::sweepBounds),
+ * so d(t) >= (d(t0) + d(t1) - R (t1 - t0)) / 2 on [t0, t1]. Bisecting until that
+ * bound is positive (or within tolerance of the sampled minimum) certifies the
+ * whole continuous segment, not only its samples.
+ */
+class PathChecker {
+ public:
+  PathChecker(const RobotModel& robot, const CollisionBackend& backend);
+
+  const RobotModel& robot() const { return robot_; }
+  const CollisionBackend& backend() const { return backend_; }
+
+  double distance(const Configuration& q) const;
+  /** \brief Within the joint limits and collision-free (distance > 0). */
+  bool isValid(const Configuration& q) const;
+
+  /** \brief Certifies the continuous segment free, testing midpoints first (bisection order). */
+  bool segmentFree(const Configuration& a, const Configuration& b) const;
+  /** \brief Same, for a segment whose end distances are already known; with a clearance,
+   *  certifies that the distance stays above it (not only above zero). A segment that
+   *  comes within kAbsTolerance of the clearance may be refused (it is not certified). */
+  bool segmentFree(const Configuration& a, double da, const Configuration& b, double db,
+                   double clearance = 0.0) const;
+
+  /** \brief Least distance along the segment, certified within
+   *  max(abs_tolerance, rel_tolerance * |minimum|); stops early on a collision. */
+  ContinuousDistance segmentDistance(const Configuration& a, const Configuration& b) const;
+  /** \brief Same, with the end distances known, refining only to within tolerance of
+   *  `known_upper` (a distance already attained elsewhere) where that is smaller. */
+  ContinuousDistance segmentDistance(const Configuration& a, double da, const Configuration& b, double db,
+                                     double known_upper) const;
+  /** \brief Least distance along the whole continuous path (every point and segment). */
+  ContinuousDistance pathDistance(const Path& path) const;
+  /** \brief Whether every point is within limits and the whole continuous path is free
+   *  (its distance certified above `clearance`, zero by default). */
+  bool pathFree(const Path& path, double clearance = 0.0) const;
+
+  static constexpr double kAbsTolerance = 1e-4;  ///< contract: certified within 1e-4 absolute
+  static constexpr double kRelTolerance = 1e-3;  ///< ... or 1e-3 relative
+  /** Evaluations per segment before a check gives up refining (bound stays certified). */
+  static constexpr std::size_t kMaxEvaluationsPerSegment = 2'000'000;
+
+ private:
+  double sweepRate(const Configuration& a, const Configuration& b) const;
+
+  const RobotModel& robot_;
+  const CollisionBackend& backend_;
+  Eigen::VectorXd sweep_bounds_;
+};
+
+}  // namespace varplan

@@ -1,0 +1,94 @@
+#include "varplan/kit/solver/relaxation.h"
+
+#include <cmath>
+#include <limits>
+
+namespace varplan {
+namespace {
+
+Eigen::VectorXd rowScale(const Eigen::SparseMatrix<double>& jacobian) {
+  Eigen::VectorXd largest = Eigen::VectorXd::Zero(jacobian.rows());
+  for (int column = 0; column < jacobian.outerSize(); ++column) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(jacobian, column); it; ++it) {
+      largest[it.row()] = std::max(largest[it.row()], std::abs(it.value()));
+    }
+  }
+  for (Eigen::Index i = 0; i < largest.size(); ++i) largest[i] = largest[i] > 0.0 ? 1.0 / largest[i] : 1.0;
+  return largest;
+}
+
+}  // namespace
+
+BvpResult relax(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
+                const BvpOptions& options, const StepFunction& step) {
+  const FdeLayout layout(problem);
+  BvpResult result;
+  result.Z = initial;
+  if (!problem.admissible(initial)) {
+    result.stopped_by = BvpStop::NumericalFailure;
+    result.message = "the initial mesh solution is not admissible";
+    return result;
+  }
+  RelaxationState state{problem, layout, initial, layout.pack(initial), {}, {}, {}};
+  double last_step = std::numeric_limits<double>::infinity();
+  for (int iteration = 0;; ++iteration) {
+    const Eigen::MatrixXd Z = layout.unpack(state.x, initial);
+    state.residual = fdeResidual(problem, Z);
+    state.jacobian = fdeJacobian(problem, layout, Z);
+    state.row_scale = rowScale(state.jacobian);
+    result.residual_norm = state.residual.cwiseProduct(state.row_scale).cwiseAbs().maxCoeff();
+    if (result.residual_norm < options.tolerance && last_step < options.tolerance) {
+      result.stopped_by = BvpStop::Converged;
+      return result;
+    }
+    if (iteration >= options.max_iterations) {
+      result.stopped_by = BvpStop::MaxIterations;
+      return result;
+    }
+    if (options.termination.cancelled()) {
+      result.stopped_by = BvpStop::Cancelled;
+      return result;
+    }
+    if (options.termination.timedOut()) {
+      result.stopped_by = BvpStop::TimeLimit;
+      return result;
+    }
+    const ProposedStep proposal = step(state);
+    if (!proposal.x && !proposal.numerical_failure && result.residual_norm < options.tolerance) {
+      // The residual test holds and no further step can be taken: the step test holds too.
+      result.stopped_by = BvpStop::Converged;
+      return result;
+    }
+    if (!proposal.x || !proposal.x->allFinite()) {
+      result.stopped_by = proposal.numerical_failure ? BvpStop::NumericalFailure : BvpStop::NoProgress;
+      result.message = proposal.failure.empty() ? "the step could not be computed" : proposal.failure;
+      return result;
+    }
+    const Eigen::VectorXd direction = *proposal.x - state.x;
+    double fraction = 1.0;
+    auto propose = [&](double f) {
+      Eigen::MatrixXd Z = layout.unpack(state.x + f * direction, initial);
+      problem.project(Z);  // bounded steps: never outside the problem's bounds
+      return Z;
+    };
+    Eigen::MatrixXd candidate = propose(1.0);
+    while (!problem.admissible(candidate)) {
+      ++result.refused_steps;
+      fraction *= 0.5;
+      if (fraction < kMinStepFraction) {
+        result.stopped_by = BvpStop::NoProgress;
+        result.message = "every shortened step was refused (it would collide)";
+        return result;
+      }
+      candidate = propose(fraction);
+    }
+    const Eigen::VectorXd next = layout.pack(candidate);
+    last_step = (next - state.x).cwiseAbs().maxCoeff();
+    state.x = next;
+    result.Z = candidate;
+    result.iterations = iteration + 1;
+    if (options.on_iterate) options.on_iterate(result.iterations, result.Z);
+  }
+}
+
+}  // namespace varplan

@@ -1,0 +1,63 @@
+#include "varplan/kit/spatial/closest_pair_search.h"
+
+#include <algorithm>
+#include <tuple>
+
+namespace varplan {
+
+RobotPartIndex::RobotPartIndex(const RobotModel& robot, const std::function<int(const BodyRef&)>& pieces) {
+  std::vector<std::vector<int>> parts_of_link(static_cast<std::size_t>(robot.linkCount()));
+  for (int link = 0; link < robot.linkCount(); ++link) {
+    const int count = static_cast<int>(robot.linkBodies(link).size());
+    for (int b = 0; b < count; ++b) {
+      const BodyRef ref{BodyRef::Kind::RobotLink, link, b};
+      const int n = pieces ? pieces(ref) : 1;
+      for (int k = 0; k < n; ++k) {
+        parts_of_link[static_cast<std::size_t>(link)].push_back(static_cast<int>(parts.size()));
+        parts.push_back({ref, k});
+      }
+    }
+  }
+  for (const auto& [la, lb] : robot.selfCollisionPairs()) {
+    for (int a : parts_of_link[static_cast<std::size_t>(la)]) {
+      for (int b : parts_of_link[static_cast<std::size_t>(lb)]) self_pairs.emplace_back(a, b);
+    }
+  }
+}
+
+DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vector<Aabb>& obstacle_boxes,
+                           const std::vector<std::pair<int, int>>& self_pairs, double padding,
+                           const std::function<DistanceResult(const CandidatePair&)>& exact, double stop_at,
+                           double ignore_above) {
+  struct Bounded {
+    double lower;
+    CandidatePair pair;
+  };
+  thread_local std::vector<Bounded> candidates;
+  candidates.clear();
+  for (std::size_t a = 0; a < robot_boxes.size(); ++a) {
+    for (std::size_t o = 0; o < obstacle_boxes.size(); ++o) {
+      const double lower = gap(robot_boxes[a], obstacle_boxes[o]) - padding;
+      if (lower <= ignore_above) candidates.push_back({lower, {int(a), int(o), false}});
+    }
+  }
+  for (const auto& [a, b] : self_pairs) {
+    const double lower = gap(robot_boxes[std::size_t(a)], robot_boxes[std::size_t(b)]) - 2.0 * padding;
+    if (lower <= ignore_above) candidates.push_back({lower, {a, b, true}});
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Bounded& x, const Bounded& y) {
+    return x.lower < y.lower || (x.lower == y.lower && std::tie(x.pair.self, x.pair.a, x.pair.b) <
+                                                           std::tie(y.pair.self, y.pair.a, y.pair.b));
+  });
+  DistanceResult best;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (const Bounded& candidate : candidates) {
+    if (candidate.lower >= best.distance) break;
+    DistanceResult result = exact(candidate.pair);
+    if (result.distance < best.distance) best = std::move(result);
+    if (best.distance <= stop_at) break;
+  }
+  return best;
+}
+
+}  // namespace varplan

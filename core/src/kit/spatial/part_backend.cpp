@@ -1,0 +1,137 @@
+#include "varplan/kit/spatial/part_backend.h"
+
+#include <map>
+
+namespace varplan {
+
+std::vector<SolidPart> solidParts(const Body& body, double thickness) {
+  std::vector<SolidPart> parts;
+  if (const auto* rectangle = std::get_if<Rectangle>(&body.shape)) {
+    parts.push_back({Box{{rectangle->size.x(), rectangle->size.y(), thickness}}, body.pose});
+  } else if (const auto* polygon = std::get_if<Polygon>(&body.shape)) {
+    for (ConvexPrism& prism : extrudePolygon(*polygon, thickness))
+      parts.push_back({std::move(prism), body.pose});
+  } else {
+    std::visit(
+        [&](const auto& shape) {
+          using T = std::decay_t<decltype(shape)>;
+          if constexpr (!std::is_same_v<T, Rectangle> && !std::is_same_v<T, Polygon>) {
+            parts.push_back({shape, body.pose});
+          }
+        },
+        body.shape);
+  }
+  return parts;
+}
+
+PartBackend::PartBackend(const RobotModel& robot, const World& world, const CollisionOptions& options)
+    : CollisionBackend(robot, world, options) {}
+
+void PartBackend::buildParts() {
+  bool planar = world().bounds.has_value();
+  for (const Body& body : world().obstacles) planar = planar || isPlanar(body.shape);
+  for (int link = 0; link < robot().linkCount(); ++link) {
+    for (const Body& body : robot().linkBodies(link)) planar = planar || isPlanar(body.shape);
+  }
+  const double thickness = planar ? planarExtrusionThickness(robot(), world()) : 0.0;
+
+  std::map<std::pair<int, int>, int> pieces;  // (link, body) -> piece count
+  for (int link = 0; link < robot().linkCount(); ++link) {
+    const std::vector<Body>& bodies = robot().linkBodies(link);
+    for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
+      const std::vector<SolidPart> parts = solidParts(bodies[std::size_t(b)], thickness);
+      pieces[{link, b}] = static_cast<int>(parts.size());
+      for (const SolidPart& part : parts) {
+        const int id = static_cast<int>(robot_parts_.size() + obstacle_parts_.size());
+        const Aabb box = addGeometry(part.shape);
+        robot_parts_.push_back({{BodyRef::Kind::RobotLink, link, b}, id, part.pose, box});
+      }
+    }
+  }
+  auto add_obstacle = [&](const Body& body, BodyRef owner) {
+    for (const SolidPart& part : solidParts(body, thickness)) {
+      const int id = static_cast<int>(robot_parts_.size() + obstacle_parts_.size());
+      const Aabb box = addGeometry(part.shape);
+      obstacle_parts_.push_back({owner, id, part.pose, box});
+      obstacle_boxes_.push_back(box.transformed(part.pose));
+    }
+  };
+  for (std::size_t o = 0; o < world().obstacles.size(); ++o) {
+    add_obstacle(world().obstacles[o], {BodyRef::Kind::Obstacle, static_cast<int>(o), 0});
+  }
+  if (world().bounds) {
+    for (const Body& wall : planarBoundsWalls(*world().bounds, thickness)) {
+      add_obstacle(wall, {BodyRef::Kind::Bounds, -1, 0});
+    }
+  }
+  const RobotPartIndex index(robot(), [&](const BodyRef& ref) { return pieces.at({ref.index, ref.body}); });
+  self_pairs_ = index.self_pairs;
+}
+
+void PartBackend::poseRobotParts(const std::vector<Eigen::Isometry3d>& link_poses,
+                                 std::vector<Eigen::Isometry3d>& poses, std::vector<Aabb>& boxes) const {
+  poses.clear();
+  boxes.clear();
+  for (const Placed& part : robot_parts_) {
+    poses.push_back(link_poses[std::size_t(part.owner.index)] * part.pose);
+    boxes.push_back(part.box.transformed(poses.back()));
+  }
+}
+
+DistanceResult PartBackend::query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
+                                  double ignore_above) const {
+  thread_local std::vector<Eigen::Isometry3d> poses;
+  thread_local std::vector<Aabb> boxes;
+  poseRobotParts(link_poses, poses, boxes);
+  const double padding = options().padding;
+  auto exact = [&](const CandidatePair& pair) {
+    const Placed& a = robot_parts_[std::size_t(pair.a)];
+    const Placed& b = pair.self ? robot_parts_[std::size_t(pair.b)] : obstacle_parts_[std::size_t(pair.b)];
+    const Eigen::Isometry3d& pose_b = pair.self ? poses[std::size_t(pair.b)] : b.pose;
+    const PairDistance d = pairDistance(a.geometry, poses[std::size_t(pair.a)], b.geometry, pose_b);
+    DistanceResult result;
+    result.distance = d.distance - (pair.self ? 2.0 : 1.0) * padding;
+    result.depth_known = d.depth_known;
+    result.body_a = a.owner;
+    result.body_b = b.owner;
+    result.point_a = d.point_a;
+    result.point_b = d.point_b;
+    result.normal = d.normal;
+    return result;
+  };
+  return closestPair(boxes, obstacle_boxes_, self_pairs_, padding, exact, stop_at, ignore_above);
+}
+
+DistanceResult PartBackend::doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const {
+  return query(link_poses, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+}
+
+bool PartBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                               const Eigen::Isometry3d& pose_b) const {
+  return pairDistance(geometry_a, pose_a, geometry_b, pose_b).distance <= 0.0;
+}
+
+bool PartBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const {
+  if (options().padding > 0.0) return query(link_poses, 0.0, 0.0).distance <= 0.0;
+  // Unpadded: a boolean test on the pairs whose boxes overlap.
+  thread_local std::vector<Eigen::Isometry3d> poses;
+  thread_local std::vector<Aabb> boxes;
+  poseRobotParts(link_poses, poses, boxes);
+  for (std::size_t a = 0; a < robot_parts_.size(); ++a) {
+    for (std::size_t o = 0; o < obstacle_parts_.size(); ++o) {
+      if (gap(boxes[a], obstacle_boxes_[o]) > 0.0) continue;
+      if (pairCollides(robot_parts_[a].geometry, poses[a], obstacle_parts_[o].geometry,
+                       obstacle_parts_[o].pose))
+        return true;
+    }
+  }
+  for (const auto& [a, b] : self_pairs_) {
+    if (gap(boxes[std::size_t(a)], boxes[std::size_t(b)]) > 0.0) continue;
+    if (pairCollides(robot_parts_[std::size_t(a)].geometry, poses[std::size_t(a)],
+                     robot_parts_[std::size_t(b)].geometry, poses[std::size_t(b)]))
+      return true;
+  }
+  return false;
+}
+
+}  // namespace varplan

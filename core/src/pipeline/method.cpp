@@ -1,0 +1,25 @@
+#include "varplan/pipeline/method.h"
+
+namespace varplan {
+
+std::string toString(Formulation formulation) {
+  return formulation == Formulation::Paper ? "paper" : "penalty";
+}
+
+std::string toString(PotentialKind potential) {
+  return potential == PotentialKind::Paper ? "paper" : "smooth";
+}
+
+std::optional<Formulation> parseFormulation(const std::string& word) {
+  if (word == "paper") return Formulation::Paper;
+  if (word == "penalty") return Formulation::Penalty;
+  return std::nullopt;
+}
+
+std::optional<PotentialKind> parsePotential(const std::string& word) {
+  if (word == "paper") return PotentialKind::Paper;
+  if (word == "smooth") return PotentialKind::Smooth;
+  return std::nullopt;
+}
+
+}  // namespace varplan

@@ -1,0 +1,140 @@
+#include "varplan/pipeline/multi_start.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "varplan/plugin/path_utils.h"
+
+namespace varplan {
+namespace {
+
+/** The configuration at arc-length fraction s of a polyline. */
+Configuration atFraction(const Path& path, const std::vector<double>& cumulative, double s) {
+  const double target = s * cumulative.back();
+  const auto upper = std::lower_bound(cumulative.begin(), cumulative.end(), target);
+  const std::size_t k =
+      std::min<std::size_t>(std::max<std::ptrdiff_t>(upper - cumulative.begin(), 1), path.size() - 1);
+  const double span = cumulative[k] - cumulative[k - 1];
+  const double t = span > 0.0 ? (target - cumulative[k - 1]) / span : 0.0;
+  return path[k - 1] + std::clamp(t, 0.0, 1.0) * (path[k] - path[k - 1]);
+}
+
+std::vector<double> cumulativeLengths(const Path& path) {
+  std::vector<double> out{0.0};
+  for (std::size_t k = 1; k < path.size(); ++k) out.push_back(out.back() + (path[k] - path[k - 1]).norm());
+  return out;
+}
+
+}  // namespace
+
+bool sameTopology(const PathChecker& checker, const Path& a, const Path& b, int rungs) {
+  const std::vector<double> la = cumulativeLengths(a), lb = cumulativeLengths(b);
+  for (int i = 0; i < rungs; ++i) {
+    const double s = static_cast<double>(i) / (rungs - 1);
+    if (!checker.segmentFree(atFraction(a, la, s), atFraction(b, lb, s))) return false;
+  }
+  return true;
+}
+
+MultiStartResult planMultiStart(const Problem& problem, const PluginRegistry& registry,
+                                const PlanOptions& options) {
+  MultiStartResult out;
+  const bool optimise = problem.plugins.solver != "none";
+  std::vector<Problem> problems;
+  for (int k = 0; k < problem.multi_start.seeds; ++k) {
+    Problem p = problem;
+    p.rng_seed = problem.rng_seed + static_cast<std::uint64_t>(k);
+    problems.push_back(std::move(p));
+    out.runs.push_back(
+        {problem.plugins.seed, problem.rng_seed + static_cast<std::uint64_t>(k), {}, false, -1, 0.0});
+  }
+  if (optimise && problem.plugins.seed != "straight_line") {
+    Problem p = problem;
+    p.plugins.seed = "straight_line";
+    p.variational.potential = PotentialKind::Smooth;
+    problems.push_back(std::move(p));
+    out.runs.push_back({"straight_line+smooth", problem.rng_seed, {}, false, -1, 0.0});
+  }
+  // Validate once on this thread, so that bad input is an InputError, not a failed run.
+  (void)resolvePlugins(problem, registry);
+
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int wanted = problem.multi_start.threads > 0 ? problem.multi_start.threads : static_cast<int>(cores);
+  out.threads = std::max(1, std::min<int>(wanted, static_cast<int>(problems.size())));
+  CancelToken budget;
+  const auto start = std::chrono::steady_clock::now();
+  const bool has_budget = problem.multi_start.time_budget > 0.0;
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(problem.multi_start.time_budget));
+  std::atomic<std::size_t> next{0}, finished{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (std::size_t k = next++; k < problems.size(); k = next++) {
+      if (budget.cancelled()) return;
+      PlanOptions run_options;
+      run_options.cancel = &budget;
+      try {
+        out.runs[k].result = plan(problems[k], registry, run_options);
+        out.runs[k].ran = true;
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        budget.cancel();
+      }
+      ++finished;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < out.threads; ++t) pool.emplace_back(worker);
+  if (has_budget) {
+    // The caller's thread watches the clock while the workers run.
+    while (finished.load() < problems.size() && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (options.cancel && options.cancel->cancelled()) break;
+    }
+    if (finished.load() < problems.size()) {
+      out.budget_exhausted = true;
+      budget.cancel();
+    }
+  }
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Selection and grouping on this thread, in run order: deterministic.
+  const Scene scene = buildScene(problem, registry);
+  std::vector<Path> representatives;
+  std::vector<int> best_of_group;
+  for (std::size_t k = 0; k < out.runs.size(); ++k) {
+    StartRun& run = out.runs[k];
+    if (!run.ran || run.result.status != PlanStatus::Success || run.result.path.empty()) continue;
+    run.length = pathLength(run.result.path);
+    const Path internal = toInternalPath(problem, *scene.robot, run.result.path);
+    for (std::size_t g = 0; g < representatives.size() && run.topology < 0; ++g) {
+      if (sameTopology(*scene.checker, representatives[g], internal)) run.topology = static_cast<int>(g);
+    }
+    if (run.topology < 0) {
+      run.topology = static_cast<int>(representatives.size());
+      representatives.push_back(internal);
+      best_of_group.push_back(static_cast<int>(k));
+    } else if (run.length < out.runs[std::size_t(best_of_group[std::size_t(run.topology)])].length) {
+      best_of_group[std::size_t(run.topology)] = static_cast<int>(k);
+    }
+    if (out.best < 0 || run.length < out.runs[std::size_t(out.best)].length) out.best = static_cast<int>(k);
+  }
+  out.topologies = static_cast<int>(representatives.size());
+  for (int k : best_of_group) {
+    if (k != out.best) out.alternatives.push_back(k);
+  }
+  std::sort(out.alternatives.begin(), out.alternatives.end(), [&out](int a, int b) {
+    const double la = out.runs[std::size_t(a)].length, lb = out.runs[std::size_t(b)].length;
+    return la < lb || (la == lb && a < b);
+  });
+  return out;
+}
+
+}  // namespace varplan

@@ -1,0 +1,131 @@
+// The optimisation stages of the pipeline: the relaxation from a certified seed, and the
+// smooth penalty from a guess that may collide.
+#include <chrono>
+
+#include "pipeline_internal.h"
+#include "varplan/pipeline/variational.h"
+
+namespace varplan::detail {
+namespace {
+
+constexpr int kSmoothRounds = 8;  // continuation: the penalty weight grows 10^7-fold at most
+
+VariationalSettings variationalSettings(const Problem& problem, const RobotModel& robot) {
+  const VariationalOptions& v = problem.variational;
+  VariationalSettings settings;
+  settings.potential = v.potential;
+  settings.c1 = v.c1;
+  settings.c2 = v.c2;
+  settings.d0 = v.d0.value_or(defaultD0(robot));
+  settings.weights = v.weights.empty()
+                         ? Eigen::VectorXd::Ones(robot.dof())
+                         : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.weights.data(), robot.dof()));
+  settings.formulation = v.formulation;
+  settings.mesh_points = v.mesh_points;
+  return settings;
+}
+
+/** The problem's iteration limit and tolerance, the caller's cancel token and iterate hook. */
+BvpOptions relaxationOptions(const Problem& problem, const PlanOptions& options) {
+  BvpOptions bvp;
+  bvp.max_iterations = problem.variational.max_iterations;
+  bvp.tolerance = problem.variational.tolerance;
+  bvp.termination = Termination(0.0, options.cancel);
+  if (options.on_iterate) {
+    bvp.on_iterate = [&options](int iteration, const Eigen::MatrixXd& Z) {
+      Path path;
+      for (Eigen::Index k = 0; k < Z.cols(); ++k) path.push_back(Z.col(k).head(Z.rows() / 2));
+      options.on_iterate(iteration, path);
+    };
+  }
+  return bvp;
+}
+
+void report(const PlanOptions& options, const std::string& message) {
+  if (options.progress) options.progress(message);
+}
+
+/** Why the seed is returned instead of the optimiser's path. */
+const char* whySeedReturned(bool moved, bool certified) {
+  if (!moved) return "the optimiser accepted no iterate";
+  if (!certified) return "the optimised path failed certification";
+  return "the optimised path is longer and closer to obstacles than the seed";
+}
+
+}  // namespace
+
+void optimiseStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
+                   const Scene& scene, const Path& seed_path, const PlanOptions& options,
+                   PlanResult& result) {
+  std::unique_ptr<BvpSolver> solver = registry.createBvpSolver(problem.plugins.solver);
+  report(options, "optimiser: relaxing with " + problem.plugins.solver);
+  const auto start = std::chrono::steady_clock::now();
+  const OptimizationOutcome outcome =
+      optimizePath(*scene.checker, seed_path, variationalSettings(problem, *scene.robot), *solver,
+                   resolved.solver_parameters, relaxationOptions(problem, options));
+  const double seconds = secondsSince(start);
+  OptimizationSummary& optimized = result.optimized;
+  optimized.ran = true;
+  optimized.iterations = outcome.solver.iterations;
+  optimized.converged = outcome.solver.stopped_by == BvpStop::Converged;
+  optimized.stopped_by = toString(outcome.solver.stopped_by);
+  const bool moved = outcome.solver.iterations > 0;
+  const bool certified = moved && scene.checker->pathFree(outcome.path);
+  if (certified) optimized.path = summarise(problem, scene, outcome.path, seconds);
+  const bool improved = certified && isImprovement(optimized.path, *result.seed);
+  if (!improved) {
+    optimized.path = *result.seed;  // the seed's own (certified) summary
+    optimized.path.time_s = seconds;
+  }
+  optimized.returned_seed = !improved;
+  result.path = toProblemPath(problem, *scene.robot, improved ? outcome.path : seed_path);
+  result.status = PlanStatus::Success;  // the seed was certified before the optimiser ran
+  if (!outcome.solver.message.empty()) result.message = "optimiser: " + outcome.solver.message;
+  if (!improved) {
+    result.message += std::string(result.message.empty() ? "" : "; ") + whySeedReturned(moved, certified) +
+                      "; the seed is returned";
+  }
+  report(options, "optimiser: " + std::to_string(optimized.iterations) + " iterations, stopped by " +
+                      optimized.stopped_by + ", length " + formatDouble(optimized.path.path_length));
+}
+
+void smoothStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
+                 const Scene& scene, const Path& guess, const PlanOptions& options, PlanResult& result) {
+  std::unique_ptr<BvpSolver> solver = registry.createBvpSolver(problem.plugins.solver);
+  report(options, "optimiser: smooth penalty with " + problem.plugins.solver);
+  const auto start = std::chrono::steady_clock::now();
+  const GuessOutcome outcome =
+      optimizeFromGuess(*scene.checker, guess, variationalSettings(problem, *scene.robot), *solver,
+                        resolved.solver_parameters, relaxationOptions(problem, options), kSmoothRounds);
+  OptimizationSummary& optimized = result.optimized;
+  optimized.ran = true;
+  optimized.iterations = outcome.iterations;
+  optimized.rounds = outcome.rounds;
+  optimized.margin = outcome.margin;
+  optimized.converged = outcome.last.solver.stopped_by == BvpStop::Converged;
+  optimized.stopped_by = toString(outcome.last.solver.stopped_by);
+  optimized.path = summarise(problem, scene, outcome.last.path, secondsSince(start));
+  const bool seed_free = result.seed->min_distance > 0.0;
+  result.status = PlanStatus::Success;
+  if (!outcome.certified && !seed_free) {
+    result.status = PlanStatus::OptimizerFailed;
+    result.message = "smooth penalty: after " + std::to_string(outcome.rounds) +
+                     " rounds the path still collides (least distance " +
+                     formatDouble(optimized.path.min_distance) + ")";
+  } else if (!outcome.certified) {  // a free guess stays a valid answer
+    optimized.returned_seed = true;
+    result.path = result.seed_path;
+    result.message = "smooth penalty: the optimised path failed certification; the seed is returned";
+  } else {
+    optimized.returned_seed = seed_free && !isImprovement(optimized.path, *result.seed);
+    result.path = toProblemPath(problem, *scene.robot, optimized.returned_seed ? guess : outcome.last.path);
+    if (optimized.returned_seed)
+      result.message = "smooth penalty: no shorter or safer than the seed; the seed is returned";
+  }
+  report(options, "optimiser: " + std::to_string(outcome.rounds) + " rounds, " +
+                      std::to_string(outcome.iterations) + " iterations, " +
+                      (outcome.certified ? "certified free" : "still colliding") + ", length " +
+                      formatDouble(optimized.path.path_length));
+}
+
+}  // namespace varplan::detail

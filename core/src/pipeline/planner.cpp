@@ -1,0 +1,129 @@
+// plan(): the pipeline as the stages it runs. Resolve the plugins, build the scene and check
+// the ends, seed, certify the seed, optimise (whose stage certifies its own path), report.
+#include "varplan/pipeline/planner.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "pipeline_internal.h"
+#include "varplan/plugin/errors.h"
+
+namespace varplan {
+namespace {
+using detail::formatDouble;
+using detail::locate;
+
+void progress(const PlanOptions& options, const std::string& message) {
+  if (options.progress) options.progress(message);
+}
+
+bool optimises(const Problem& problem) {
+  return problem.plugins.solver != "none";
+}
+
+/** The seed planner and solver found and their sections validated; parameters recorded. */
+ResolvedPlugins resolveStage(const Problem& problem, const PluginRegistry& registry,
+                             const PlanOptions& options, PlanResult& result) {
+  result.plugins = selectPlugins(problem, registry);
+  ResolvedPlugins resolved = resolvePlugins(problem, registry);
+  detail::recordParameters(problem, "seed_planner." + problem.plugins.seed, resolved.seed_parameters, result);
+  if (optimises(problem)) {
+    detail::recordParameters(problem, "bvp_solver." + problem.plugins.solver, resolved.solver_parameters,
+                             result);
+  }
+  for (const std::string& warning : resolved.warnings) progress(options, "warning: " + warning);
+  return resolved;
+}
+
+/** Robot and backend built; weights and both ends checked (InputError when wrong). */
+Scene sceneStage(const Problem& problem, const PluginRegistry& registry, PlanResult& result) {
+  Scene scene = buildScene(problem, registry);
+  result.dof = scene.robot->dof();
+  if (!problem.variational.weights.empty() &&
+      static_cast<int>(problem.variational.weights.size()) != result.dof) {
+    throw InputError(locate(problem, "variational.weights"),
+                     "variational.weights has " + std::to_string(problem.variational.weights.size()) +
+                         " entries but the robot has " + std::to_string(result.dof) + " joints");
+  }
+  detail::recordCommonParameters(problem, *scene.robot, result);
+  const CheckReport check = checkEndpoints(problem, scene);
+  if (!check.ok())
+    throw InputError(locate(problem, check.failedKey()), check.problemDescription(*scene.backend));
+  return scene;
+}
+
+/** Runs the seed planner; false (status no_seed) when it found nothing. */
+bool seedStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
+               const Scene& scene, const PlanOptions& options, PlanResult& result, Path& seed_path) {
+  std::unique_ptr<SeedPlanner> planner = registry.createSeedPlanner(problem.plugins.seed);
+  SeedPlannerRequest request{*scene.checker,
+                             toInternal(problem, *scene.robot, problem.start, "start"),
+                             toInternal(problem, *scene.robot, problem.goal, "goal"),
+                             resolved.seed_parameters,
+                             problem.rng_seed,
+                             Termination(problem.time_limit, options.cancel)};
+  request.accept_colliding_guess =
+      problem.variational.potential == PotentialKind::Smooth && optimises(problem);
+  progress(options, "seed: running " + problem.plugins.seed);
+  const auto start = std::chrono::steady_clock::now();
+  SeedResult seed = planner->plan(request);
+  result.seed_time_s = secondsSince(start);
+  result.seed_status = toString(seed.status);
+  result.seed_milestones = seed.milestones;
+  if (seed.status != SeedStatus::Found) {
+    result.status = PlanStatus::NoSeed;
+    result.message = "seed planner " + problem.plugins.seed + " found no path (" + toString(seed.status) +
+                     (seed.message.empty() ? "" : ": " + seed.message) + ")";
+    return false;
+  }
+  result.seed = detail::summarise(problem, scene, seed.path, result.seed_time_s);
+  result.seed_path = toProblemPath(problem, *scene.robot, seed.path);
+  progress(options, "seed: " + std::to_string(seed.path.size()) + " points, length " +
+                        formatDouble(result.seed->path_length) + ", least distance " +
+                        formatDouble(result.seed->min_distance));
+  seed_path = std::move(seed.path);
+  return true;
+}
+
+bool withinLimits(const RobotModel& robot, const Path& path) {
+  return std::all_of(path.begin(), path.end(),
+                     [&robot](const Configuration& q) { return robot.withinLimits(q); });
+}
+
+/** The seed as the answer when no solver is selected. */
+void returnSeed(const PlanOptions& options, PlanResult& result) {
+  progress(options, "optimiser: none selected (plugins.solver: none); returning the seed");
+  result.optimized.ran = false;
+  result.optimized.stopped_by = "not_run";
+  result.path = result.seed_path;
+  result.status = PlanStatus::Success;
+}
+
+}  // namespace
+
+PlanResult plan(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options) {
+  PlanResult result;
+  const ResolvedPlugins resolved = resolveStage(problem, registry, options, result);
+  const Scene scene = sceneStage(problem, registry, result);
+  Path seed;
+  if (!seedStage(problem, registry, resolved, scene, options, result, seed)) return result;
+  const bool within_limits = withinLimits(*scene.robot, seed);
+  // The smooth penalty starts from any guess within the limits, colliding or not.
+  if (problem.variational.potential == PotentialKind::Smooth && optimises(problem) && within_limits) {
+    detail::smoothStage(problem, registry, resolved, scene, seed, options, result);
+    return result;
+  }
+  if (!(result.seed->min_distance > 0.0) || !within_limits) {  // every other stage needs a certified seed
+    result.status = PlanStatus::NoSeed;
+    result.message = "seed planner " + problem.plugins.seed + " returned a path that is not certified free";
+    return result;
+  }
+  if (optimises(problem)) {
+    detail::optimiseStage(problem, registry, resolved, scene, seed, options, result);
+  } else {
+    returnSeed(options, result);
+  }
+  return result;
+}
+
+}  // namespace varplan

@@ -1,0 +1,255 @@
+#include <cmath>
+
+#include "varplan/kit/loading/yaml_fields.h"
+#include "varplan/pipeline/problem.h"
+#include "varplan/plugin/errors.h"
+
+namespace varplan {
+namespace fs = std::filesystem;
+namespace {
+
+void applyOverride(YAML::Node& root, const std::string& argument) {
+  auto [path, value] = parseOverride(argument);
+  std::vector<std::string> keys;
+  for (std::size_t begin = 0;;) {
+    const std::size_t dot = path.find('.', begin);
+    keys.push_back(path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin));
+    if (dot == std::string::npos) break;
+    begin = dot + 1;
+  }
+  // Walk down the maps that exist; below the first missing key build the rest anew.
+  YAML::Node current = root;
+  std::string walked;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (!current.IsMap()) {
+      throw InputError("--set " + argument,
+                       "'" + walked + "' is not a map, so it has no key '" + keys[k] + "'");
+    }
+    if (k + 1 == keys.size() || !current[keys[k]]) {
+      YAML::Node subtree = value;
+      for (std::size_t inner = keys.size() - 1; inner > k; --inner) {
+        YAML::Node parent(YAML::NodeType::Map);
+        parent[keys[inner]] = subtree;
+        subtree.reset(parent);
+      }
+      current[keys[k]] = subtree;
+      return;
+    }
+    YAML::Node next = current[keys[k]];
+    current.reset(next);
+    walked += (walked.empty() ? "" : ".") + keys[k];
+  }
+}
+
+fs::path relativeTo(const fs::path& folder, const std::string& value) {
+  const fs::path path(value);
+  return path.is_absolute() ? path : folder / path;
+}
+
+void readPlugins(const detail::Fields& doc, Problem& problem) {
+  if (!doc.has("plugins")) return;
+  const detail::Fields plugins = doc.map("plugins");
+  plugins.allowOnly({"robot", "collision", "seed", "solver"});
+  problem.plugins.robot = plugins.string("robot", problem.plugins.robot);
+  problem.plugins.collision = plugins.string("collision", problem.plugins.collision);
+  problem.plugins.seed = plugins.string("seed", problem.plugins.seed);
+  problem.plugins.solver = plugins.string("solver", problem.plugins.solver);
+}
+
+// A plugin's section kept as text: it is validated once the plugin, and so its declared
+// parameters, are known.
+PluginSection rawSection(const detail::Fields& section) {
+  PluginSection raw;
+  for (const std::string& key : section.keys()) {
+    YAML::Emitter text;
+    text << YAML::Flow << section.node(key);
+    raw[key] = {text.c_str(), section.where(key), section.whereKey(key)};
+  }
+  return raw;
+}
+
+void readSeedPlanner(const detail::Fields& doc, Problem& problem) {
+  if (!doc.has("seed_planner")) return;
+  const detail::Fields section = doc.map("seed_planner");
+  for (const std::string& key : section.keys()) {
+    if (key == "rng_seed") {
+      const long long seed = section.integer("rng_seed", 1);
+      if (seed < 0) section.fail(key, "must be a non-negative integer");
+      problem.rng_seed = static_cast<std::uint64_t>(seed);
+    } else if (key == "time_limit") {
+      problem.time_limit = section.number(key);
+      if (!(problem.time_limit > 0.0)) section.fail(key, "must be a positive number of seconds");
+    } else {
+      problem.seed_planner_sections[key] = rawSection(section.map(key));
+    }
+  }
+}
+
+void readBvpSolver(const detail::Fields& doc, Problem& problem) {
+  if (!doc.has("bvp_solver")) return;
+  const detail::Fields section = doc.map("bvp_solver");
+  for (const std::string& key : section.keys()) {
+    problem.bvp_solver_sections[key] = rawSection(section.map(key));
+  }
+}
+
+void readVariational(const detail::Fields& doc, VariationalOptions& options) {
+  if (!doc.has("variational")) return;
+  const detail::Fields v = doc.map("variational");
+  v.allowOnly({"c1", "c2", "d0", "max_iterations", "tolerance", "weights", "mesh_points", "formulation",
+               "potential"});
+  auto positive = [&v](const char* key, double fallback) {
+    const double value = v.number(key, fallback);
+    if (!(value > 0.0)) v.fail(key, "must be positive");
+    return value;
+  };
+  options.c1 = positive("c1", options.c1);
+  options.c2 = positive("c2", options.c2);
+  if (v.has("d0")) options.d0 = positive("d0", 1.0);
+  options.max_iterations = static_cast<int>(v.integer("max_iterations", options.max_iterations));
+  if (options.max_iterations < 0) v.fail("max_iterations", "must be >= 0");
+  options.tolerance = positive("tolerance", options.tolerance);
+  if (v.has("weights")) {
+    options.weights = v.numbers("weights");
+    for (double w : options.weights) {
+      if (!(w > 0.0)) v.fail("weights", "every weight must be positive");
+    }
+  }
+  options.mesh_points = static_cast<int>(v.integer("mesh_points", options.mesh_points));
+  if (options.mesh_points != 0 && options.mesh_points < 3) v.fail("mesh_points", "must be 0 or at least 3");
+  const std::string formulation = v.string("formulation", toString(options.formulation));
+  if (auto parsed = parseFormulation(formulation)) {
+    options.formulation = *parsed;
+  } else {
+    v.fail("formulation", "must be 'paper' or 'penalty', got '" + formulation + "'");
+  }
+  const std::string potential = v.string("potential", toString(options.potential));
+  if (auto parsed = parsePotential(potential)) {
+    options.potential = *parsed;
+  } else {
+    v.fail("potential", "must be 'paper' or 'smooth', got '" + potential + "'");
+  }
+}
+
+void readMultiStart(const detail::Fields& doc, MultiStartOptions& options) {
+  if (!doc.has("multi_start")) return;
+  const detail::Fields m = doc.map("multi_start");
+  m.allowOnly({"seeds", "threads", "time_budget"});
+  options.seeds = static_cast<int>(m.integer("seeds", options.seeds));
+  if (options.seeds < 1) m.fail("seeds", "must be at least 1");
+  options.threads = static_cast<int>(m.integer("threads", options.threads));
+  if (options.threads < 0) m.fail("threads", "must be >= 0");
+  options.time_budget = m.number("time_budget", options.time_budget);
+  if (options.time_budget < 0.0) m.fail("time_budget", "must be >= 0");
+}
+
+void readRobotOptions(const detail::Fields& doc, const fs::path& folder, Problem& problem) {
+  problem.robot.file = relativeTo(folder, doc.string("robot"));
+  if (!fs::exists(problem.robot.file))
+    doc.fail("robot", "robot file not found: " + problem.robot.file.string());
+  if (doc.has("srdf")) {
+    problem.robot.srdf = relativeTo(folder, doc.string("srdf"));
+    if (!fs::exists(problem.robot.srdf))
+      doc.fail("srdf", "SRDF file not found: " + problem.robot.srdf.string());
+  }
+  if (doc.has("tip_link")) {
+    const YAML::Node tip = doc.node("tip_link");
+    if (tip.IsScalar()) {
+      problem.robot.tip_links.push_back(tip.Scalar());
+    } else if (tip.IsSequence()) {
+      for (const auto& item : tip) {
+        if (!item.IsScalar()) doc.fail("tip_link", "expected a link name or a list of names");
+        problem.robot.tip_links.push_back(item.Scalar());
+      }
+    } else {
+      doc.fail("tip_link", "expected a link name or a list of names");
+    }
+  }
+  if (doc.has("allowed_collisions")) {
+    const YAML::Node pairs = doc.node("allowed_collisions");
+    if (!pairs.IsSequence()) doc.fail("allowed_collisions", "expected a list of [linkA, linkB] pairs");
+    for (const auto& pair : pairs) {
+      if (!pair.IsSequence() || pair.size() != 2 || !pair[0].IsScalar() || !pair[1].IsScalar()) {
+        doc.fail("allowed_collisions", "expected a list of [linkA, linkB] pairs");
+      }
+      problem.robot.allowed_collisions.emplace_back(pair[0].Scalar(), pair[1].Scalar());
+    }
+  }
+}
+
+}  // namespace
+
+std::pair<std::string, YAML::Node> parseOverride(const std::string& argument) {
+  const std::string where = "--set " + argument;
+  const auto equals = argument.find('=');
+  if (equals == std::string::npos) throw InputError(where, "expected section.key=value");
+  const std::string path = argument.substr(0, equals);
+  if (path.empty() || path.front() == '.' || path.back() == '.' || path.find("..") != std::string::npos) {
+    throw InputError(where, "'" + path + "' is not a dotted key path");
+  }
+  try {
+    return {path, YAML::Load(argument.substr(equals + 1))};
+  } catch (const YAML::Exception& error) {
+    throw InputError(where, "value is not valid YAML: " + error.msg);
+  }
+}
+
+std::string Problem::where(const std::string& dotted_path) const {
+  auto it = key_locations.find(dotted_path);
+  return it == key_locations.end() ? file.string() : it->second;
+}
+
+Problem loadProblem(const fs::path& file, const std::vector<std::string>& overrides) {
+  YAML::Node root = detail::loadYamlFile(file);
+  Problem problem;
+  problem.file = file;
+  SourceLocator locator(file.string());
+  if (!root.IsMap()) throw InputError(file.string(), "a problem file must be a map of keys");
+  for (const std::string& argument : overrides) {
+    applyOverride(root, argument);
+    locator.addOverride(parseOverride(argument).first, argument);
+  }
+  const detail::Fields doc(root, "", locator);
+  doc.allowOnly({"format_version", "robot", "world", "angle_unit", "start", "goal", "padding", "srdf",
+                 "tip_link", "allowed_collisions", "plugins", "seed_planner", "bvp_solver", "variational",
+                 "multi_start"});
+  problem.format_version = static_cast<int>(doc.integer("format_version", kFormatVersion));
+  if (problem.format_version != kFormatVersion) {
+    doc.fail("format_version", "unsupported version " + std::to_string(problem.format_version) +
+                                   " (this varplan reads version " + std::to_string(kFormatVersion) + ")");
+  }
+  const fs::path folder = file.parent_path();
+  readRobotOptions(doc, folder, problem);
+  problem.world_file = relativeTo(folder, doc.string("world"));
+  if (!fs::exists(problem.world_file))
+    doc.fail("world", "world file not found: " + problem.world_file.string());
+  problem.world = loadWorld(problem.world_file);
+
+  const std::string unit = doc.string("angle_unit", "deg");
+  if (unit != "deg" && unit != "rad") doc.fail("angle_unit", "must be 'deg' or 'rad', got '" + unit + "'");
+  problem.angle_unit = unit == "deg" ? AngleUnit::Degrees : AngleUnit::Radians;
+  problem.start = doc.numbers("start");
+  problem.goal = doc.numbers("goal");
+  problem.padding = doc.number("padding", 0.0);
+  if (problem.padding < 0.0) doc.fail("padding", "must be >= 0");
+
+  for (const char* key : {"robot", "world", "start", "goal"}) problem.key_locations[key] = doc.where(key);
+  if (doc.has("plugins")) {
+    const detail::Fields plugins = doc.map("plugins");
+    for (const char* key : {"robot", "collision", "seed", "solver"}) {
+      problem.key_locations[plugins.path(key)] = plugins.has(key) ? plugins.where(key) : doc.where("plugins");
+    }
+  }
+  readPlugins(doc, problem);
+  readSeedPlanner(doc, problem);
+  readBvpSolver(doc, problem);
+  readVariational(doc, problem.variational);
+  if (doc.has("variational")) {
+    const detail::Fields v = doc.map("variational");
+    for (const std::string& key : v.keys()) problem.key_locations[v.path(key)] = v.where(key);
+  }
+  readMultiStart(doc, problem.multi_start);
+  return problem;
+}
+
+}  // namespace varplan

@@ -1,0 +1,217 @@
+#include "varplan/pipeline/variational.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "varplan/plugin/path_utils.h"
+
+namespace varplan {
+namespace {
+
+constexpr double kHessianStep = 1e-6;  // radians: central differences of the analytic gradient
+/** Below this |P'| and |P''| the obstacle term cannot move the solution: skip its Hessian. */
+constexpr double kNegligibleForce = 1e-12;
+
+}  // namespace
+
+PotentialValue paperPotential(double d, double c1, double c2, double d0) {
+  if (d <= 0.0) return {c1, 0.0, 0.0};
+  const double ratio = d / d0;
+  const double p = c1 * std::exp(-c2 * ratio * ratio);
+  const double slope = -2.0 * c2 * d / (d0 * d0);  // d/dd of the exponent
+  return {p, p * slope, p * (slope * slope - 2.0 * c2 / (d0 * d0))};
+}
+
+PotentialValue smoothPenalty(double d, double weight, double margin) {
+  if (d >= margin) return {0.0, 0.0, 0.0};
+  if (d >= 0.0) {
+    const double gap = margin - d;
+    return {weight * gap * gap / (2.0 * margin), -weight * gap / margin, weight / margin};
+  }
+  return {weight * (0.5 * margin - d), -weight, 0.0};
+}
+
+double peakForceDistance(double c2, double d0) {
+  return d0 / std::sqrt(2.0 * c2);
+}
+
+VariationalBvp::VariationalBvp(const PathChecker& checker, VariationalSettings settings, Eigen::VectorXd mesh,
+                               double clearance_floor)
+    : checker_(checker),
+      settings_(std::move(settings)),
+      mesh_(std::move(mesh)),
+      dof_(checker.robot().dof()),
+      clearance_floor_(clearance_floor) {
+  if (settings_.weights.size() == 0) settings_.weights = Eigen::VectorXd::Ones(dof_);
+  if (settings_.weights.size() != dof_ || (settings_.weights.array() <= 0.0).any()) {
+    throw std::invalid_argument("VariationalBvp: one positive weight per joint is needed");
+  }
+  inverse_weights_ = settings_.weights.cwiseInverse();
+}
+
+PotentialValue VariationalBvp::potential(double d) const {
+  if (settings_.potential == PotentialKind::Smooth) {
+    return smoothPenalty(d, settings_.smooth_weight, settings_.smooth_margin);
+  }
+  return paperPotential(d, settings_.c1, settings_.c2, settings_.d0);
+}
+
+Eigen::VectorXd VariationalBvp::potentialGradient(const Configuration& q) const {
+  const DistanceResult d = checker_.backend().distance(q, true);
+  const PotentialValue p = potential(d.distance);
+  return p.first * d.gradient;
+}
+
+Eigen::VectorXd VariationalBvp::rhs(const Eigen::VectorXd& z) const {
+  Eigen::VectorXd g(2 * dof_);
+  g.head(dof_) = z.tail(dof_);
+  g.tail(dof_) = -sign() * inverse_weights_.cwiseProduct(potentialGradient(z.head(dof_)));
+  return g;
+}
+
+Eigen::MatrixXd VariationalBvp::rhsJacobian(const Eigen::VectorXd& z) const {
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(2 * dof_, 2 * dof_);
+  G.topRightCorner(dof_, dof_).setIdentity();
+  const Configuration q = z.head(dof_);
+  const DistanceResult d = checker_.backend().distance(q, true);
+  const PotentialValue p = potential(d.distance);
+  if (std::abs(p.first) < kNegligibleForce && std::abs(p.second) < kNegligibleForce) return G;
+  Eigen::MatrixXd hessian = p.second * d.gradient * d.gradient.transpose();
+  if (p.first != 0.0) {
+    Eigen::MatrixXd distance_hessian(dof_, dof_);
+    for (int j = 0; j < dof_; ++j) {
+      Configuration plus = q, minus = q;
+      plus[j] += kHessianStep;
+      minus[j] -= kHessianStep;
+      distance_hessian.col(j) = (checker_.backend().distance(plus, true).gradient -
+                                 checker_.backend().distance(minus, true).gradient) /
+                                (2.0 * kHessianStep);
+    }
+    hessian += p.first * 0.5 * (distance_hessian + distance_hessian.transpose());
+  }
+  G.bottomLeftCorner(dof_, dof_) = -sign() * inverse_weights_.asDiagonal() * hessian;
+  return G;
+}
+
+std::vector<int> VariationalBvp::fixedAtStart() const {
+  std::vector<int> fixed(static_cast<std::size_t>(dof_));
+  for (int j = 0; j < dof_; ++j) fixed[j] = j;  // q(0) = start (eq. 17); Y(0) is free
+  return fixed;
+}
+
+std::vector<int> VariationalBvp::fixedAtEnd() const {
+  return fixedAtStart();
+}  // q(1) = goal (eq. 18)
+
+Path VariationalBvp::pathOf(const Eigen::MatrixXd& Z) const {
+  Path path;
+  path.reserve(static_cast<std::size_t>(Z.cols()));
+  for (Eigen::Index k = 0; k < Z.cols(); ++k) path.push_back(Z.col(k).head(dof_));
+  return path;
+}
+
+bool VariationalBvp::admissible(const Eigen::MatrixXd& Z) const {
+  if (settings_.potential == PotentialKind::Smooth) return Z.allFinite();
+  return checker_.pathFree(pathOf(Z), clearance_floor_);
+}
+
+void VariationalBvp::project(Eigen::MatrixXd& Z) const {
+  for (int j = 0; j < dof_; ++j) {
+    const JointLimit limit = checker_.robot().jointLimit(j);
+    Z.row(j) = Z.row(j).cwiseMax(limit.lower).cwiseMin(limit.upper);
+  }
+}
+
+Eigen::MatrixXd VariationalBvp::meshSolution(const Path& path) const {
+  const auto m = static_cast<Eigen::Index>(path.size());
+  if (m != mesh_.size())
+    throw std::invalid_argument("VariationalBvp::meshSolution: path and mesh sizes differ");
+  Eigen::MatrixXd Z(2 * dof_, m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const Eigen::Index a = std::max<Eigen::Index>(k - 1, 0), b = std::min<Eigen::Index>(k + 1, m - 1);
+    Z.col(k).head(dof_) = path[static_cast<std::size_t>(k)];
+    Z.col(k).tail(dof_) =
+        (path[static_cast<std::size_t>(b)] - path[static_cast<std::size_t>(a)]) / (mesh_[b] - mesh_[a]);
+  }
+  return Z;
+}
+
+OptimizationOutcome optimizePath(const PathChecker& checker, const Path& seed,
+                                 const VariationalSettings& settings, BvpSolver& solver,
+                                 const ParameterSet& solver_parameters, BvpOptions options,
+                                 bool record_history) {
+  Path mesh_path = seed;
+  if (settings.mesh_points > 0 && static_cast<std::size_t>(settings.mesh_points) != seed.size()) {
+    mesh_path = resamplePath(seed, static_cast<std::size_t>(settings.mesh_points));
+  }
+  const double seed_clearance = checker.pathDistance(mesh_path).lower_bound;
+  const double floor = std::max(0.0, std::min(seed_clearance, peakForceDistance(settings.c2, settings.d0)) -
+                                         PathChecker::kAbsTolerance);
+  const VariationalBvp problem(checker, settings, uniformParameters(mesh_path.size()), floor);
+  OptimizationOutcome outcome;
+  if (record_history) {
+    auto user = options.on_iterate;
+    options.on_iterate = [&outcome, &problem, user](int iteration, const Eigen::MatrixXd& Z) {
+      outcome.history.push_back(problem.pathOf(Z));
+      if (user) user(iteration, Z);
+    };
+  }
+  outcome.solver = solver.solve(problem, problem.meshSolution(mesh_path), options, solver_parameters);
+  outcome.path = problem.pathOf(outcome.solver.Z);
+  return outcome;
+}
+
+}  // namespace varplan
+
+namespace varplan {
+
+GuessOutcome optimizeFromGuess(const PathChecker& checker, const Path& guess, VariationalSettings settings,
+                               BvpSolver& solver, const ParameterSet& solver_parameters, BvpOptions options,
+                               int rounds, bool record_history) {
+  Path mesh_path = guess;
+  if (settings.mesh_points > 0 && static_cast<std::size_t>(settings.mesh_points) != guess.size()) {
+    mesh_path = resamplePath(guess, static_cast<std::size_t>(settings.mesh_points));
+  }
+  const Eigen::VectorXd sweep = checker.robot().sweepBounds();
+  double largest_step = 0.0;
+  for (std::size_t k = 0; k + 1 < mesh_path.size(); ++k) {
+    largest_step = std::max(largest_step, sweep.dot((mesh_path[k + 1] - mesh_path[k]).cwiseAbs()));
+  }
+  settings.potential = PotentialKind::Smooth;
+  settings.smooth_margin = std::max(settings.d0, largest_step);
+  const double length = std::max(pathLength(mesh_path), 1e-9);
+  const double reach = sweep.size() > 0 ? std::max(sweep.maxCoeff(), 1e-9) : 1.0;
+  const double first_weight = length * length / reach;
+
+  GuessOutcome outcome;
+  outcome.margin = settings.smooth_margin;
+  const Eigen::VectorXd mesh = uniformParameters(mesh_path.size());
+  Path current = mesh_path;
+  for (int round = 0; round < rounds; ++round) {
+    settings.smooth_weight = first_weight * std::pow(10.0, round);
+    const VariationalBvp problem(checker, settings, mesh);
+    BvpOptions round_options = options;
+    if (record_history) {
+      auto user = options.on_iterate;
+      round_options.on_iterate = [&outcome, &problem, user](int iteration, const Eigen::MatrixXd& Z) {
+        outcome.last.history.push_back(problem.pathOf(Z));
+        if (user) user(iteration, Z);
+      };
+    }
+    outcome.last.solver =
+        solver.solve(problem, problem.meshSolution(current), round_options, solver_parameters);
+    outcome.last.path = problem.pathOf(outcome.last.solver.Z);
+    current = outcome.last.path;
+    outcome.rounds = round + 1;
+    outcome.iterations += outcome.last.solver.iterations;
+    outcome.certified = checker.pathFree(current);
+    if (outcome.certified) break;
+    if (outcome.last.solver.stopped_by == BvpStop::TimeLimit ||
+        outcome.last.solver.stopped_by == BvpStop::Cancelled)
+      break;
+  }
+  return outcome;
+}
+
+}  // namespace varplan

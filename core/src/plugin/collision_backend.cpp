@@ -1,0 +1,98 @@
+#include "varplan/plugin/collision_backend.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace varplan {
+
+CollisionBackend::CollisionBackend(const RobotModel& robot, World world, CollisionOptions options)
+    : robot_(robot), world_(std::move(world)), options_(options) {}
+
+CollisionBackend::~CollisionBackend() = default;
+
+void CollisionBackend::validate(const Configuration& q) const {
+  if (q.size() != robot_.dof()) {
+    std::ostringstream message;
+    message << name() << ": configuration has " << q.size() << " values, the robot has " << robot_.dof()
+            << " joints";
+    throw std::invalid_argument(message.str());
+  }
+  if (!q.allFinite()) throw std::invalid_argument(name() + ": configuration is not finite");
+}
+
+DistanceResult CollisionBackend::distance(const Configuration& q, bool with_gradient) const {
+  validate(q);
+  DistanceResult result = doDistance(robot_.linkPoses(q));
+  if (with_gradient) result.gradient = distanceGradient(robot_, q, result);
+  return result;
+}
+
+bool CollisionBackend::inCollision(const Configuration& q) const {
+  validate(q);
+  return doInCollision(robot_.linkPoses(q));
+}
+
+std::string CollisionBackend::approximationOf(const Shape&) const {
+  return "";
+}
+
+const Shape* CollisionBackend::shapeOf(const BodyRef& ref) const {
+  if (ref.kind == BodyRef::Kind::RobotLink) {
+    return &robot_.linkBodies(ref.index).at(static_cast<std::size_t>(ref.body)).shape;
+  }
+  if (ref.kind == BodyRef::Kind::Obstacle)
+    return &world_.obstacles.at(static_cast<std::size_t>(ref.index)).shape;
+  return nullptr;
+}
+
+std::string CollisionBackend::describe(const DistanceResult& result) const {
+  auto nameOf = [this](const BodyRef& ref) -> std::string {
+    switch (ref.kind) {
+      case BodyRef::Kind::RobotLink: return robot_.linkName(ref.index);
+      case BodyRef::Kind::Obstacle: {
+        const std::string& name = world_.obstacles.at(static_cast<std::size_t>(ref.index)).name;
+        return "obstacle " + std::to_string(ref.index + 1) + (name.empty() ? "" : " (" + name + ")");
+      }
+      case BodyRef::Kind::Bounds: return "workspace bounds";
+      case BodyRef::Kind::None: break;
+    }
+    return "nothing";
+  };
+  std::string text = nameOf(result.body_a) + " to " + nameOf(result.body_b);
+  std::vector<std::pair<std::string, std::string>> approximated;  // (how, bodies), in order met
+  for (const BodyRef* ref : {&result.body_a, &result.body_b}) {
+    const Shape* shape = shapeOf(*ref);
+    const std::string how = shape != nullptr ? approximationOf(*shape) : "";
+    if (how.empty()) continue;
+    auto same =
+        std::find_if(approximated.begin(), approximated.end(), [&](const auto& a) { return a.first == how; });
+    if (same == approximated.end()) {
+      approximated.emplace_back(how, nameOf(*ref));
+    } else {
+      same->second += " and " + nameOf(*ref);
+    }
+  }
+  for (const auto& [how, bodies] : approximated)
+    text += "; " + name() + " models " + bodies + " by the " + how;
+  return text;
+}
+
+bool CollisionBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const {
+  return doDistance(link_poses).distance <= 0.0;
+}
+
+Eigen::VectorXd distanceGradient(const RobotModel& robot, const Configuration& q,
+                                 const DistanceResult& result) {
+  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(robot.dof());
+  if (result.body_a.kind != BodyRef::Kind::RobotLink) return gradient;
+  gradient =
+      (result.normal.transpose() * robot.pointJacobian(q, result.body_a.index, result.point_a)).transpose();
+  if (result.body_b.kind == BodyRef::Kind::RobotLink) {
+    gradient -=
+        (result.normal.transpose() * robot.pointJacobian(q, result.body_b.index, result.point_b)).transpose();
+  }
+  return gradient;
+}
+
+}  // namespace varplan

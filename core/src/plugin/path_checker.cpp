@@ -1,0 +1,172 @@
+#include "varplan/plugin/path_checker.h"
+
+#include <algorithm>
+#include <deque>
+#include <queue>
+#include <stdexcept>
+
+namespace varplan {
+namespace {
+
+/** A piece [t0, t1] of a segment with the distances at its ends. */
+struct Interval {
+  double t0, d0, t1, d1;
+  double lowerBound(double rate) const {
+    const double bound = 0.5 * (d0 + d1 - rate * (t1 - t0));
+    return std::min(bound, std::min(d0, d1));
+  }
+};
+
+}  // namespace
+
+PathChecker::PathChecker(const RobotModel& robot, const CollisionBackend& backend)
+    : robot_(robot), backend_(backend), sweep_bounds_(robot.sweepBounds()) {
+  if (sweep_bounds_.size() != robot.dof() || (sweep_bounds_.array() < 0.0).any()) {
+    throw std::invalid_argument("PathChecker: the robot model's sweep bounds are invalid");
+  }
+}
+
+double PathChecker::distance(const Configuration& q) const {
+  return backend_.distance(q).distance;
+}
+
+bool PathChecker::isValid(const Configuration& q) const {
+  return robot_.withinLimits(q) && distance(q) > 0.0;
+}
+
+double PathChecker::sweepRate(const Configuration& a, const Configuration& b) const {
+  return sweep_bounds_.dot((b - a).cwiseAbs());
+}
+
+bool PathChecker::segmentFree(const Configuration& a, const Configuration& b) const {
+  return segmentFree(a, distance(a), b, distance(b));
+}
+
+bool PathChecker::segmentFree(const Configuration& a, double da, const Configuration& b, double db,
+                              double clearance) const {
+  if (da <= clearance || db <= clearance) return false;
+  const double rate = sweepRate(a, b);
+  // First in, first out: every midpoint of one level before the next (bisection order).
+  std::deque<Interval> pending{{0.0, da, 1.0, db}};
+  std::size_t evaluations = 0;
+  while (!pending.empty()) {
+    const Interval piece = pending.front();
+    pending.pop_front();
+    if (piece.lowerBound(rate) > clearance) continue;
+    // A piece that sweeps less than the certification tolerance and is still unresolved
+    // comes within that tolerance of the clearance: refuse it rather than refine without
+    // end (a grazing segment otherwise costs sweep / distance evaluations).
+    if (rate * (piece.t1 - piece.t0) < kAbsTolerance) return false;
+    if (++evaluations > kMaxEvaluationsPerSegment) return false;  // not certifiable: refuse
+    const double tm = 0.5 * (piece.t0 + piece.t1);
+    const double dm = distance(a + tm * (b - a));
+    if (dm <= clearance) return false;
+    pending.push_back({piece.t0, piece.d0, tm, dm});
+    pending.push_back({tm, dm, piece.t1, piece.d1});
+  }
+  return true;
+}
+
+ContinuousDistance PathChecker::segmentDistance(const Configuration& a, const Configuration& b) const {
+  return segmentDistance(a, distance(a), b, distance(b), std::numeric_limits<double>::infinity());
+}
+
+ContinuousDistance PathChecker::segmentDistance(const Configuration& a, double da, const Configuration& b,
+                                                double db, double known_upper) const {
+  const double rate = sweepRate(a, b);
+  ContinuousDistance result;
+  result.evaluations = 2;
+  result.upper_bound = std::min(da, db);
+  result.argmin = da <= db ? a : b;
+  if (result.upper_bound <= 0.0) {
+    result.lower_bound = result.upper_bound;
+    return result;
+  }
+  // Best first: always refine the piece whose lower bound is least (branch and bound).
+  auto looser = [rate](const Interval& x, const Interval& y) {
+    return x.lowerBound(rate) > y.lowerBound(rate);
+  };
+  std::priority_queue<Interval, std::vector<Interval>, decltype(looser)> pending(looser);
+  pending.push({0.0, da, 1.0, db});
+  while (true) {
+    const Interval piece = pending.top();
+    const double bound = piece.lowerBound(rate);
+    // Refining only matters below the least distance known anywhere (on this segment or,
+    // for a path, elsewhere on it): stop within tolerance of that.
+    const double target = std::min(result.upper_bound, known_upper);
+    const double tolerance = std::max(kAbsTolerance, kRelTolerance * std::abs(target));
+    // Done when the bound is within tolerance and, for a free segment, positive: a free
+    // segment is never reported with a negative clearance.
+    const bool settled = bound >= target - tolerance && bound > 0.0;
+    if (settled || result.evaluations >= kMaxEvaluationsPerSegment) {
+      result.lower_bound = std::min(bound, result.upper_bound);
+      return result;
+    }
+    pending.pop();
+    const double tm = 0.5 * (piece.t0 + piece.t1);
+    const Configuration qm = a + tm * (b - a);
+    const double dm = distance(qm);
+    ++result.evaluations;
+    if (dm < result.upper_bound) {
+      result.upper_bound = dm;
+      result.argmin = qm;
+    }
+    if (dm <= 0.0) {
+      result.lower_bound = dm;
+      return result;
+    }
+    pending.push({piece.t0, piece.d0, tm, dm});
+    pending.push({tm, dm, piece.t1, piece.d1});
+  }
+}
+
+ContinuousDistance PathChecker::pathDistance(const Path& path) const {
+  if (path.empty()) throw std::invalid_argument("PathChecker::pathDistance: empty path");
+  ContinuousDistance best;
+  if (path.size() == 1) {
+    best.lower_bound = best.upper_bound = distance(path.front());
+    best.argmin = path.front();
+    best.evaluations = 1;
+    return best;
+  }
+  best.lower_bound = best.upper_bound = std::numeric_limits<double>::infinity();
+  // Every vertex first: the least of them bounds how far any segment needs refining.
+  std::vector<double> distances(path.size());
+  double known_upper = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    distances[k] = distance(path[k]);
+    known_upper = std::min(known_upper, distances[k]);
+  }
+  std::size_t evaluations = path.size();
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    ContinuousDistance piece =
+        segmentDistance(path[k], distances[k], path[k + 1], distances[k + 1], known_upper);
+    evaluations += piece.evaluations - 2;
+    known_upper = std::min(known_upper, piece.upper_bound);
+    if (piece.lower_bound < best.lower_bound) {
+      best = std::move(piece);
+      best.segment = k;
+    }
+    if (best.collides()) break;
+  }
+  best.evaluations = evaluations;
+  return best;
+}
+
+bool PathChecker::pathFree(const Path& path, double clearance) const {
+  if (path.empty()) return false;
+  for (const Configuration& q : path) {
+    if (!robot_.withinLimits(q)) return false;
+  }
+  std::vector<double> distances(path.size());
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    distances[k] = distance(path[k]);
+    if (distances[k] <= clearance) return false;
+  }
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    if (!segmentFree(path[k], distances[k], path[k + 1], distances[k + 1], clearance)) return false;
+  }
+  return true;
+}
+
+}  // namespace varplan

@@ -1,0 +1,16 @@
+#include "varplan/plugin/robot_model.h"
+
+namespace varplan {
+
+RobotModel::~RobotModel() = default;
+
+bool RobotModel::withinLimits(const Configuration& q) const {
+  if (q.size() != dof()) return false;
+  for (int j = 0; j < dof(); ++j) {
+    const JointLimit limit = jointLimit(j);
+    if (!(q[j] >= limit.lower && q[j] <= limit.upper)) return false;
+  }
+  return true;
+}
+
+}  // namespace varplan
