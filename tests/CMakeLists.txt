@@ -115,7 +115,7 @@ if(VARPLAN_BUILD_BENCHMARKS)
 endif()
 add_test(NAME bad_input.sbl_start_in_collision COMMAND ${expect} 2 "start_in_collision.yaml:4:8: start is in collision"
   $<TARGET_FILE:varplan> plan ${bad}/start_in_collision.yaml --quiet --set plugins.seed=sbl)
-add_test(NAME bad_input.sbl_nonpositive_rho COMMAND ${expect} 2 "--set seed_planner.sbl.rho=0: seed_planner.sbl.rho must be positive"
+add_test(NAME bad_input.sbl_nonpositive_rho COMMAND ${expect} 2 "--set seed_planner.sbl.rho=0: seed_planner.sbl.rho: must be > 0 rad, got 0"
   $<TARGET_FILE:varplan> plan ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --quiet
   --set seed_planner.sbl.rho=0)
 add_test(NAME sbl.no_path_is_exit_one COMMAND ${expect} 1 "no_seed: seed planner sbl found no path .milestone_limit"
@@ -140,7 +140,7 @@ add_test(NAME cli.multi_start_json COMMAND sh -c "$<TARGET_FILE:varplan> plan ${
 add_test(NAME cli.bench_smoke COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --rows ${CMAKE_CURRENT_BINARY_DIR}/bench_rows.jsonl | grep -c '| six_link_five_obstacles | .* | 1/1 |' | grep -qx 4")
 add_test(NAME bad_input.bench.unknown_pipeline COMMAND ${expect} 2 "--pipelines rrt: unknown pipeline"
   $<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --pipelines rrt)
-add_test(NAME bad_input.ompl.unknown_planner COMMAND ${expect} 2 "--set seed_planner.ompl.planner=RRTx: unknown OMPL planner 'RRTx' .known: BITstar"
+add_test(NAME bad_input.ompl.unknown_planner COMMAND ${expect} 2 "--set seed_planner.ompl.planner=RRTx: seed_planner.ompl.planner: must be one of: BITstar, BKPIECE1, BiEST"
   $<TARGET_FILE:varplan> plan ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --quiet
   --set plugins.seed=ompl --set seed_planner.ompl.planner=RRTx)
 

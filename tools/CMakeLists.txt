@@ -3,15 +3,22 @@ find_package(CLI11 REQUIRED)
 
 # The CLI's pieces as a library, so tests can exercise them without a process.
 add_library(varplan_cli STATIC
-  varplan/result_json.cpp
-  varplan/svg_writer.cpp
+  varplan/backend_comparison.cpp
+  varplan/bench_command.cpp
+  varplan/bench_pipelines.cpp
+  varplan/bench_run.cpp
+  varplan/bench_summary.cpp
+  varplan/check_command.cpp
+  varplan/cli_support.cpp
   varplan/commands.cpp
   varplan/compare_command.cpp
   varplan/import_command.cpp
-  varplan/path_audit.cpp
-  varplan/bench_command.cpp
   varplan/moveit_import.cpp
-  varplan/backend_comparison.cpp)
+  varplan/path_audit.cpp
+  varplan/plan_command.cpp
+  varplan/plugins_command.cpp
+  varplan/result_json.cpp
+  varplan/svg_writer.cpp)
 target_include_directories(varplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(varplan_cli PUBLIC varplan_core nlohmann_json::nlohmann_json CLI11::CLI11)
 

@@ -141,21 +141,13 @@ class KinsolSession {
 };
 
 class KinsolSolver final : public BvpSolver {
- public:
-  BvpResult solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
-                  const BvpOptions& options, const ParameterSet& parameters) override {
-    const std::string& linear = parameters.getString("linear_solver");
-    if (linear != "band" && linear != "dense") {
-      throw InputError(parameters.where("linear_solver"),
-                       "linear_solver must be 'band' or 'dense', got '" + linear + "'");
-    }
+ protected:
+  BvpResult doSolve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
+                    const BvpOptions& options, const ParameterSet& parameters) override {
     const FdeLayout layout(problem);
     KinsolSession session(layout.unknowns(), layout.lowerBandwidth(), layout.upperBandwidth(),
-                          linear == "band");
-    BvpOptions limited = options;
-    if (parameters.getDouble("time_limit") > 0.0)
-      limited.termination = options.termination.withDeadline(parameters.getDouble("time_limit"));
-    return relax(problem, initial, limited,
+                          parameters.getString("linear_solver") == "band");
+    return relax(problem, initial, options,
                  [&session](const RelaxationState& state) { return session.step(state); });
   }
 };
@@ -166,8 +158,7 @@ class KinsolSolver final : public BvpSolver {
 VARPLAN_REGISTER_PLUGINS(registrar) {
   registrar.addBvpSolver(
       "kinsol", "SUNDIALS KINSOL Newton with line search on the finite-difference equations (band LU)",
-      {{"linear_solver", std::string("band"), "band (linear in the mesh) or dense",
-        varplan::ParameterUnit::None},
-       {"time_limit", 0.0, "seconds for the relaxation; 0: none", varplan::ParameterUnit::None}},
+      {varplan::ParameterSpec{"linear_solver", std::string("band"), "band (linear in the mesh) or dense"}
+           .oneOf({"band", "dense"})},
       [] { return std::make_unique<varplan::KinsolSolver>(); });
 }

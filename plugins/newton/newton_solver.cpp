@@ -19,15 +19,11 @@ double merit(const RelaxationState& state, const Eigen::VectorXd& x) {
 }
 
 class NewtonSolver final : public BvpSolver {
- public:
-  BvpResult solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
-                  const BvpOptions& options, const ParameterSet& parameters) override {
+ protected:
+  BvpResult doSolve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
+                    const BvpOptions& options, const ParameterSet& parameters) override {
     const std::int64_t max_halvings = parameters.getInt("max_halvings");
-    if (max_halvings < 0) throw InputError(parameters.where("max_halvings"), "max_halvings must be >= 0");
-    BvpOptions limited = options;
-    if (parameters.getDouble("time_limit") > 0.0)
-      limited.termination = options.termination.withDeadline(parameters.getDouble("time_limit"));
-    return relax(problem, initial, limited, [max_halvings](const RelaxationState& state) {
+    return relax(problem, initial, options, [max_halvings](const RelaxationState& state) {
       ProposedStep step;
       const Eigen::SparseMatrix<double> scaled = state.row_scale.asDiagonal() * state.jacobian;
       Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
@@ -59,8 +55,9 @@ class NewtonSolver final : public BvpSolver {
 VARPLAN_REGISTER_PLUGINS(registrar) {
   registrar.addBvpSolver(
       "newton", "damped Newton on the finite-difference equations: Eigen sparse LU, Armijo line search",
-      {{"max_halvings", varplan::kDefaultMaxHalvings, "line-search step halvings before giving up",
-        varplan::ParameterUnit::None},
-       {"time_limit", 0.0, "seconds for the relaxation; 0: none", varplan::ParameterUnit::None}},
+      {varplan::ParameterSpec{"max_halvings", varplan::kDefaultMaxHalvings,
+                              "line-search step halvings before giving up"}
+           .atLeast(0)
+           .atMost(60)},
       [] { return std::make_unique<varplan::NewtonSolver>(); });
 }

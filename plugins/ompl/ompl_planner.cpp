@@ -118,108 +118,139 @@ std::vector<std::string> plannerNames() {
 }
 
 std::vector<ParameterSpec> omplParameters() {
-  return {{"planner", std::string("RRTConnect"), "an OMPL geometric planner: RRTConnect, RRT, RRTstar, ...",
-           ParameterUnit::None},
-          {"simplify", std::string("none"), "OMPL's PathSimplifier afterwards: none, default or max",
-           ParameterUnit::None},
-          {"range", 0.0, "the planner's step range in joint space (angle_unit); 0: OMPL's default",
-           ParameterUnit::Angle}};
+  return {
+      ParameterSpec{"planner", std::string("RRTConnect"), "an OMPL geometric planner"}.oneOf(plannerNames()),
+      ParameterSpec{"simplify", std::string("none"), "OMPL's PathSimplifier afterwards"}.oneOf(
+          {"none", "default", "max"}),
+      ParameterSpec{"range", 0.0, "the planner's step range in joint space (angle_unit); 0: OMPL's default",
+                    ParameterUnit::Angle}
+          .atLeast(0.0)};
 }
 
-SeedResult OmplPlanner::doPlan(const SeedPlannerRequest& request) {
-  const std::string name = request.parameters.getString("planner");
-  const auto found = planners().find(name);
-  if (found == planners().end()) {
-    std::string known;
-    for (const std::string& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError(request.parameters.where("planner"),
-                     "unknown OMPL planner '" + name + "' (known: " + known + ")");
-  }
-  const std::string simplify = request.parameters.getString("simplify");
-  if (simplify != "none" && simplify != "default" && simplify != "max") {
-    throw InputError(request.parameters.where("simplify"), "simplify must be none, default or max");
-  }
-  const double range = request.parameters.getDouble("range");
+namespace {
 
-  static std::once_flag seeded;
-  std::call_once(seeded, [&request] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(request.rng_seed));
-  });
+/** OMPL's seeds come from one process-wide generator, restarted by RNG::setSeed: each run
+ *  restarts it from rng_seed under this lock, so that a run draws the same numbers whatever
+ *  ran before it or beside it on other threads (OMPL runs therefore take turns). */
+std::mutex& omplRunLock() {
+  static std::mutex lock;
+  return lock;
+}
 
-  const PathChecker& checker = request.checker;
-  const int dof = checker.robot().dof();
+std::uint_fast32_t omplSeed(std::uint64_t rng_seed) {
+  const auto folded = static_cast<std::uint32_t>(rng_seed ^ (rng_seed >> 32));
+  return folded == 0 ? 0x9E3779B9u : folded;  // OMPL refuses 0
+}
+
+/** The joint box (unbounded joints in [-pi, pi]) with a projection OMPL 1.5.2 can use. */
+std::shared_ptr<ob::RealVectorStateSpace> jointSpace(const RobotModel& robot) {
+  const int dof = robot.dof();
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(dof));
   ob::RealVectorBounds bounds(static_cast<unsigned>(dof));
   for (int j = 0; j < dof; ++j) {
-    const JointLimit limit = checker.robot().jointLimit(j);
+    const JointLimit limit = robot.jointLimit(j);
     bounds.setLow(unsigned(j), std::isfinite(limit.lower) ? limit.lower : -std::numbers::pi);
     bounds.setHigh(unsigned(j), std::isfinite(limit.upper) ? limit.upper : std::numbers::pi);
   }
   space->setBounds(bounds);
-  // OMPL 1.5.2's default projection of spaces of dimension <= 2 copies bytes as elements
-  // and aborts projection planners (SBL, KPIECE): project onto the first joints instead.
-  ob::ProjectionEvaluatorPtr projection;
-  if (dof <= 2) {
-    std::vector<unsigned> axes{0};
-    if (dof == 2) axes.push_back(1);
-    projection = std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space, axes);
-  }
-  og::SimpleSetup setup(space);
-  const ob::SpaceInformationPtr si = setup.getSpaceInformation();
-  setup.setStateValidityChecker(
+  return space;
+}
+
+/** OMPL 1.5.2's default projection of spaces of dimension <= 2 copies bytes as elements and
+ *  aborts projection planners (SBL, KPIECE): they project onto the first joints instead. */
+void fixSmallProjection(const std::shared_ptr<ob::RealVectorStateSpace>& space,
+                        const ob::PlannerPtr& planner) {
+  const unsigned dof = space->getDimension();
+  if (dof > 2) return;
+  std::vector<unsigned> axes{0};
+  if (dof == 2) axes.push_back(1);
+  const auto projection = std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space, axes);
+  if (auto* p = dynamic_cast<og::SBL*>(planner.get())) p->setProjectionEvaluator(projection);
+  if (auto* p = dynamic_cast<og::KPIECE1*>(planner.get())) p->setProjectionEvaluator(projection);
+  if (auto* p = dynamic_cast<og::BKPIECE1*>(planner.get())) p->setProjectionEvaluator(projection);
+  if (auto* p = dynamic_cast<og::LBKPIECE1*>(planner.get())) p->setProjectionEvaluator(projection);
+}
+
+/** A SimpleSetup with varplan's validity and certified motion checks and the planner chosen. */
+std::unique_ptr<og::SimpleSetup> makeSetup(const SeedPlannerRequest& request) {
+  const PathChecker& checker = request.checker;
+  const int dof = checker.robot().dof();
+  const auto space = jointSpace(checker.robot());
+  auto setup = std::make_unique<og::SimpleSetup>(space);
+  const ob::SpaceInformationPtr si = setup->getSpaceInformation();
+  setup->setStateValidityChecker(
       [&checker, dof](const ob::State* state) { return checker.isValid(toConfiguration(state, dof)); });
   si->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si, checker, dof));
   ob::ScopedState<> start(space), goal(space);
   toState(request.start, start.get());
   toState(request.goal, goal.get());
-  setup.setStartAndGoalStates(start, goal);
-  setup.getProblemDefinition()->setOptimizationObjective(
+  setup->setStartAndGoalStates(start, goal);
+  setup->getProblemDefinition()->setOptimizationObjective(
       std::make_shared<ob::PathLengthOptimizationObjective>(si));
-  ob::PlannerPtr planner = found->second(si);
-  if (projection) {
-    // Handed to each projection planner directly: the space's setup() re-registers its own default.
-    if (auto* p = dynamic_cast<og::SBL*>(planner.get())) p->setProjectionEvaluator(projection);
-    if (auto* p = dynamic_cast<og::KPIECE1*>(planner.get())) p->setProjectionEvaluator(projection);
-    if (auto* p = dynamic_cast<og::BKPIECE1*>(planner.get())) p->setProjectionEvaluator(projection);
-    if (auto* p = dynamic_cast<og::LBKPIECE1*>(planner.get())) p->setProjectionEvaluator(projection);
-  }
+  ob::PlannerPtr planner = planners().at(request.parameters.getString("planner"))(si);
+  fixSmallProjection(space, planner);
+  const double range = request.parameters.getDouble("range");
   if (range > 0.0 && planner->params().hasParam("range"))
     planner->params().setParam("range", std::to_string(range));
-  setup.setPlanner(planner);
-  setup.setup();
+  setup->setPlanner(planner);
+  setup->setup();
+  return setup;
+}
 
+/** OMPL's status, one to one: only an exact solution is a seed. */
+SeedStatus seedStatus(const ob::PlannerStatus& status, const Termination& termination) {
+  switch (ob::PlannerStatus::StatusType(status)) {
+    case ob::PlannerStatus::EXACT_SOLUTION: return SeedStatus::Found;
+    case ob::PlannerStatus::APPROXIMATE_SOLUTION: return SeedStatus::Approximate;
+    case ob::PlannerStatus::TIMEOUT:
+      return termination.cancelled() ? SeedStatus::Cancelled : SeedStatus::TimeLimit;
+    case ob::PlannerStatus::INVALID_START: return SeedStatus::InvalidStart;
+    case ob::PlannerStatus::INVALID_GOAL: return SeedStatus::InvalidGoal;
+    default: return SeedStatus::PlannerFailure;  // unknown, unrecognized goal type, crash, abort
+  }
+}
+
+void simplify(og::SimpleSetup& setup, const std::string& how, const Termination& termination) {
+  if (how == "none") return;
+  og::PathSimplifier simplifier(setup.getSpaceInformation());
+  og::PathGeometric& path = setup.getSolutionPath();
+  if (how == "max") {
+    simplifier.simplifyMax(path);
+  } else {
+    simplifier.simplify(path,
+                        ob::PlannerTerminationCondition([&termination] { return termination.shouldStop(); }));
+  }
+}
+
+}  // namespace
+
+SeedResult OmplPlanner::doPlan(const SeedPlannerRequest& request) {
+  const std::string& name = request.parameters.getString("planner");
+  const std::lock_guard<std::mutex> lock(omplRunLock());
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(omplSeed(request.rng_seed));
+  const std::unique_ptr<og::SimpleSetup> setup = makeSetup(request);
   const Termination& termination = request.termination;
-  const ob::PlannerTerminationCondition stop([&termination] { return termination.shouldStop(); });
-  const ob::PlannerStatus status = setup.solve(stop);
-
+  const ob::PlannerStatus status =
+      setup->solve(ob::PlannerTerminationCondition([&termination] { return termination.shouldStop(); }));
   SeedResult result;
-  ompl::base::PlannerData data(si);
-  setup.getPlannerData(data);
+  ompl::base::PlannerData data(setup->getSpaceInformation());
+  setup->getPlannerData(data);
   result.milestones = data.numVertices();
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    result.status = termination.cancelled() ? SeedStatus::Cancelled : SeedStatus::TimeLimit;
+  result.status = seedStatus(status, termination);
+  if (result.status != SeedStatus::Found) {
     result.message = "OMPL " + name + ": " + status.asString();
     return result;
   }
-  og::PathGeometric& path = setup.getSolutionPath();
-  if (simplify != "none") {
-    og::PathSimplifier simplifier(si);
-    if (simplify == "max") {
-      simplifier.simplifyMax(path);
-    } else {
-      simplifier.simplify(
-          path, ob::PlannerTerminationCondition([&termination] { return termination.shouldStop(); }));
-    }
-  }
+  simplify(*setup, request.parameters.getString("simplify"), termination);
+  const og::PathGeometric& path = setup->getSolutionPath();
+  const int dof = request.checker.robot().dof();
   for (std::size_t k = 0; k < path.getStateCount(); ++k)
     result.path.push_back(toConfiguration(path.getState(k), dof));
   // Exactly the requested ends (OMPL copies them; this guards against any rounding).
   result.path.front() = request.start;
   result.path.back() = request.goal;
-  result.status = SeedStatus::Found;
-  if (!anytime(name)) return result;
-  result.message = "OMPL " + name + " ran to the time limit, improving its solution";
+  if (anytime(name)) result.message = "OMPL " + name + " ran to the time limit, improving its solution";
   return result;
 }
 

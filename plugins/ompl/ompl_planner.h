@@ -20,9 +20,10 @@ std::vector<ParameterSpec> omplParameters();
  *  segmentFree, until a solution (or, for the asymptotically optimal planners, until
  *  seed_planner.time_limit) with a path-length objective; then optionally OMPL's
  *  PathSimplifier (`simplify: default` runs simplify() within the remaining time,
- *  `max` runs simplifyMax()). OMPL's random seed is process-wide: it is set from
- *  rng_seed on the process's first OMPL plan, so a single `varplan plan` is
- *  deterministic, several OMPL plans in one process are not. */
+ *  `max` runs simplifyMax()). OMPL's seed generator is process-wide: every run restarts it
+ *  from rng_seed under a process-wide lock, so each run is deterministic for its seed
+ *  whatever ran before it, and OMPL runs on several threads take turns. OMPL's statuses map
+ *  one to one onto SeedStatus (approximate, time_limit, invalid_start, ...). */
 class OmplPlanner final : public SeedPlanner {
  protected:
   SeedResult doPlan(const SeedPlannerRequest& request) override;

@@ -39,13 +39,6 @@ struct Milestone {
   std::vector<int> children;
 };
 
-/** rho, checked before the density grids (cells rho wide) are built from it. */
-double validRho(const ParameterSet& parameters) {
-  const double rho = parameters.getDouble("rho");
-  if (!(rho > 0.0)) throw InputError(parameters.where("rho"), "seed_planner.sbl.rho must be positive");
-  return rho;
-}
-
 /** One SBL search; every random draw comes from one generator seeded by rng_seed. */
 class Search {
  public:
@@ -55,15 +48,10 @@ class Search {
         checker_(request.checker),
         robot_(request.checker.robot()),
         rng_(request.rng_seed),
-        rho_(validRho(request.parameters)),
+        rho_(request.parameters.getDouble("rho")),
         max_milestones_(request.parameters.getInt("max_milestones")),
         widest_joints_(projectionJoints(robot_)),
-        grids_{DensityGrid(widest_joints_, rho_), DensityGrid(widest_joints_, rho_)} {
-    if (max_milestones_ < 2) {
-      throw InputError(request.parameters.where("max_milestones"),
-                       "seed_planner.sbl.max_milestones must be >= 2");
-    }
-  }
+        grids_{DensityGrid(widest_joints_, rho_), DensityGrid(widest_joints_, rho_)} {}
 
   SeedResult run() {
     add(request_.start, checker_.distance(request_.start), 0, -1);
@@ -296,10 +284,13 @@ class Search {
 }  // namespace
 
 std::vector<ParameterSpec> sblParameters() {
-  return {
-      {"max_milestones", kDefaultMaxMilestones, "n: the most milestones both trees may hold together",
-       ParameterUnit::None},
-      {"rho", kDefaultRho, "distance threshold (max norm over joints), in angle_unit", ParameterUnit::Angle}};
+  return {ParameterSpec{"max_milestones", kDefaultMaxMilestones,
+                        "n: the most milestones both trees may hold together"}
+              .atLeast(2)
+              .atMost(10000000),
+          ParameterSpec{"rho", kDefaultRho, "distance threshold (max norm over joints), in angle_unit",
+                        ParameterUnit::Angle}
+              .greaterThan(0.0)};
 }
 
 std::vector<int> projectionJoints(const RobotModel& robot) {

@@ -13,7 +13,6 @@ class StraightLinePlanner final : public SeedPlanner {
  protected:
   SeedResult doPlan(const SeedPlannerRequest& request) override {
     const std::int64_t points = request.parameters.getInt("points");
-    if (points < 2) throw InputError(request.parameters.where("points"), "points must be at least 2");
     SeedResult result;
     result.milestones = 2;
     const ContinuousDistance clearance = request.checker.segmentDistance(request.start, request.goal);
@@ -34,10 +33,12 @@ class StraightLinePlanner final : public SeedPlanner {
 }  // namespace varplan
 
 VARPLAN_REGISTER_PLUGINS(registrar) {
-  registrar.addSeedPlanner("straight_line",
-                           "the straight joint-space segment from start to goal: if it is collision-free, or "
-                           "as a guess for the smooth penalty",
-                           {{"points", varplan::kDefaultPoints, "number of evenly spaced path points (>= 2)",
-                             varplan::ParameterUnit::None}},
-                           [] { return std::make_unique<varplan::StraightLinePlanner>(); });
+  registrar.addSeedPlanner(
+      "straight_line",
+      "the straight joint-space segment from start to goal: if it is collision-free, or "
+      "as a guess for the smooth penalty",
+      {varplan::ParameterSpec{"points", varplan::kDefaultPoints, "number of evenly spaced path points"}
+           .atLeast(2)
+           .atMost(100000)},
+      [] { return std::make_unique<varplan::StraightLinePlanner>(); });
 }

@@ -185,7 +185,7 @@ class EverySolver : public ::testing::TestWithParam<std::string> {
     BvpOptions options;
     options.max_iterations = 50;
     options.tolerance = 1e-10;
-    return solver->solve(problem, initial, options, parameters);
+    return solver->solve(problem, initial, options, parameters);  // the public entry: owns time_limit
   }
 };
 

@@ -66,7 +66,10 @@ ParameterSet pluginParameters(const Problem& problem, const PluginInfo& plugin, 
                                           " takes: " + allowedKeys(plugin) + ")");
     }
     try {
-      parameters.set(key, readValue(*spec, YAML::Load(raw.yaml), raw.where, angle_scale), raw.where);
+      ParameterValue value = readValue(*spec, YAML::Load(raw.yaml), raw.where, angle_scale);
+      const std::string wrong = checkAllowed(*spec, value);
+      if (!wrong.empty()) throw InputError(raw.where, wrong + ", got " + raw.yaml);
+      parameters.set(key, std::move(value), raw.where);
     } catch (const InputError& error) {
       throw InputError(error.where(), dotted + ": " + error.message());
     }

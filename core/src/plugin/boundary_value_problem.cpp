@@ -12,6 +12,18 @@ bool BoundaryValueProblem::admissible(const Eigen::MatrixXd&) const {
 
 BvpSolver::~BvpSolver() = default;
 
+BvpResult BvpSolver::solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
+                           const BvpOptions& options, const ParameterSet& parameters) {
+  BvpOptions limited = options;
+  const double limit = parameters.has("time_limit") ? parameters.getDouble("time_limit") : 0.0;
+  if (limit > 0.0) limited.termination = options.termination.withDeadline(limit);
+  return doSolve(problem, initial, limited, parameters);
+}
+
+ParameterSpec BvpSolver::timeLimitParameter() {
+  return ParameterSpec{"time_limit", 0.0, "seconds for the relaxation; 0: none"}.atLeast(0.0);
+}
+
 std::string toString(BvpStop stop) {
   switch (stop) {
     case BvpStop::Converged: return "converged";

@@ -1,5 +1,6 @@
 #include "varplan/plugin/parameters.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -58,6 +59,71 @@ std::string ParameterSet::where(const std::string& name) const {
   const std::string key = section_.empty() ? name : section_ + "." + name;
   if (it == where_.end() || it->second == "default") return key;
   return it->second;
+}
+
+ParameterSpec& ParameterSpec::atLeast(double value) {
+  minimum = value;
+  minimum_exclusive = false;
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::greaterThan(double value) {
+  minimum = value;
+  minimum_exclusive = true;
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::atMost(double value) {
+  maximum = value;
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::oneOf(std::vector<std::string> words) {
+  choices = std::move(words);
+  return *this;
+}
+
+std::string describeAllowed(const ParameterSpec& spec) {
+  std::ostringstream out;
+  out.precision(6);
+  if (!spec.choices.empty()) {
+    out << "one of:";
+    for (std::size_t k = 0; k < spec.choices.size(); ++k) out << (k ? ", " : " ") << spec.choices[k];
+  } else if (spec.minimum && spec.maximum) {
+    out << "in " << (spec.minimum_exclusive ? "(" : "[") << *spec.minimum << ", " << *spec.maximum << "]";
+  } else if (spec.minimum) {
+    out << (spec.minimum_exclusive ? "> " : ">= ") << *spec.minimum;
+  } else if (spec.maximum) {
+    out << "<= " << *spec.maximum;
+  }
+  return out.str();
+}
+
+namespace {
+
+bool numberAllowed(const ParameterSpec& spec, double value) {
+  if (spec.minimum && (spec.minimum_exclusive ? !(value > *spec.minimum) : !(value >= *spec.minimum)))
+    return false;
+  return !(spec.maximum && !(value <= *spec.maximum));
+}
+
+}  // namespace
+
+std::string checkAllowed(const ParameterSpec& spec, const ParameterValue& value) {
+  bool allowed = true;
+  if (const auto* word = std::get_if<std::string>(&value)) {
+    allowed = spec.choices.empty() ||
+              std::find(spec.choices.begin(), spec.choices.end(), *word) != spec.choices.end();
+  } else if (const auto* integer = std::get_if<std::int64_t>(&value)) {
+    allowed = numberAllowed(spec, static_cast<double>(*integer));
+  } else if (const auto* number = std::get_if<double>(&value)) {
+    allowed = numberAllowed(spec, *number);
+  } else if (const auto* list = std::get_if<std::vector<double>>(&value)) {
+    allowed = std::all_of(list->begin(), list->end(), [&spec](double v) { return numberAllowed(spec, v); });
+  }
+  if (allowed) return {};
+  const bool radians = spec.unit == ParameterUnit::Angle && spec.choices.empty();
+  return "must be " + describeAllowed(spec) + (radians ? " rad" : "");
 }
 
 std::string toString(const ParameterValue& value) {

@@ -108,6 +108,14 @@ void PluginRegistry::add(Entry entry) {
                                      entries_.at(key).info.library.string()});
     return;
   }
+  for (const ParameterSpec& spec : entry.info.parameters) {  // a plugin author's mistake, caught at load
+    const std::string wrong = checkAllowed(spec, spec.default_value);
+    if (!wrong.empty()) {
+      broken_.push_back({loading_, toString(entry.info.kind) + " plugin '" + entry.info.name +
+                                       "': the default of " + spec.name + " " + wrong});
+      return;
+    }
+  }
   entries_.emplace(std::move(key), std::move(entry));
 }
 
@@ -151,6 +159,11 @@ void PluginRegistry::addSeedPlanner(const std::string& name, const std::string& 
 
 void PluginRegistry::addBvpSolver(const std::string& name, const std::string& description,
                                   std::vector<ParameterSpec> parameters, BvpSolverFactory factory) {
+  const ParameterSpec time_limit = BvpSolver::timeLimitParameter();
+  if (std::none_of(parameters.begin(), parameters.end(),
+                   [&time_limit](const ParameterSpec& spec) { return spec.name == time_limit.name; })) {
+    parameters.push_back(time_limit);
+  }
   Entry entry{{PluginKind::BvpSolver, name, description, {}, std::move(parameters), {}},
               {},
               {},

@@ -14,6 +14,8 @@ std::string toString(SeedStatus status) {
     case SeedStatus::InvalidStart: return "invalid_start";
     case SeedStatus::InvalidGoal: return "invalid_goal";
     case SeedStatus::Infeasible: return "infeasible";
+    case SeedStatus::Approximate: return "approximate";
+    case SeedStatus::PlannerFailure: return "planner_failure";
   }
   return "unknown";
 }

@@ -63,12 +63,24 @@ struct BvpResult {
   std::string message;
 };
 
-/** \brief Relaxes the finite-difference equations of a BVP from an initial mesh solution. */
+/** \brief Relaxes the finite-difference equations of a BVP from an initial mesh solution.
+ *
+ * solve() is the public entry point; it owns what every solver shares (the section's
+ * `time_limit`, which the registry declares for every solver) and calls doSolve(), the hook a
+ * plugin implements (as SeedPlanner::plan() calls doPlan()). */
 class BvpSolver {
  public:
   virtual ~BvpSolver();
-  virtual BvpResult solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
-                          const BvpOptions& options, const ParameterSet& parameters) = 0;
+  /** \brief Applies `time_limit` (seconds, 0: none) as a deadline on options.termination, then
+   *  relaxes with doSolve(). */
+  BvpResult solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
+                  const BvpOptions& options, const ParameterSet& parameters);
+  /** \brief The `time_limit` parameter every solver takes; added by the registry to each. */
+  static ParameterSpec timeLimitParameter();
+
+ protected:
+  virtual BvpResult doSolve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
+                            const BvpOptions& options, const ParameterSet& parameters) = 0;
 };
 
 }  // namespace varplan

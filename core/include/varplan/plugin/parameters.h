@@ -4,6 +4,7 @@
  */
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -16,13 +17,37 @@ using ParameterValue = std::variant<bool, std::int64_t, double, std::string, std
  *  problem's angle_unit to radians before the plugin sees them. */
 enum class ParameterUnit { None, Angle };
 
-/** \brief Declaration of one parameter: its name, type (that of the default) and meaning. */
+/** \brief Declaration of one parameter: its name, type (that of the default), meaning, and
+ *  the values it allows. The pipeline checks every value against the declaration before the
+ *  plugin sees it (and `varplan check` reports a violation with file and line), so plugins
+ *  do not check their parameters by hand. Angle ranges are in radians.
+ *
+ *  \code
+ *  ParameterSpec{"rho", 0.5, "distance threshold", ParameterUnit::Angle}.greaterThan(0.0)
+ *  ParameterSpec{"simplify", std::string("none"), "..."}.oneOf({"none", "default", "max"})
+ *  \endcode */
 struct ParameterSpec {
   std::string name;
   ParameterValue default_value;
   std::string description;
   ParameterUnit unit = ParameterUnit::None;
+  std::optional<double> minimum{};  ///< numbers, and each entry of a list
+  std::optional<double> maximum{};
+  bool minimum_exclusive = false;      ///< minimum itself is not allowed
+  std::vector<std::string> choices{};  ///< strings: the allowed words; empty: any
+
+  ParameterSpec& atLeast(double value);
+  ParameterSpec& greaterThan(double value);
+  ParameterSpec& atMost(double value);
+  ParameterSpec& oneOf(std::vector<std::string> words);
 };
+
+/** \brief What the spec allows, in words ("> 0", "in [2, 1e+06]", "one of: band, dense"); empty
+ *  when it allows any value of its type. */
+std::string describeAllowed(const ParameterSpec& spec);
+/** \brief Empty when the value is allowed, else "must be ..." (the type is the caller's check;
+ *  angles are compared in radians). */
+std::string checkAllowed(const ParameterSpec& spec, const ParameterValue& value);
 
 /** \brief Effective parameter values of one plugin, with where each came from. */
 class ParameterSet {

@@ -19,7 +19,9 @@ enum class SeedStatus {
   Cancelled,
   InvalidStart,  ///< start outside the limits or in collision
   InvalidGoal,
-  Infeasible,  ///< the planner's method cannot reach the goal (e.g. blocked straight line)
+  Infeasible,      ///< the planner's method cannot reach the goal (e.g. blocked straight line)
+  Approximate,     ///< only a path that ends short of the goal (OMPL's approximate solution)
+  PlannerFailure,  ///< the planner itself failed (crashed, aborted, or an unknown state)
 };
 
 /** \brief Stable lower-case name of a status ("found", "time_limit", ...). */
