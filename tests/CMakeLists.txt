@@ -47,6 +47,12 @@ add_dependencies(varplan_tests varplan_plugin_broken_abi varplan_plugin_not_a_pl
   varplan_plugins)
 gtest_discover_tests(varplan_tests DISCOVERY_TIMEOUT 60)
 
+# The shape of the code (docs/architecture.md): no function over 60 lines, core includes no
+# plugin or tool header, plugins include no other plugin; and the checker finds planted faults.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME structure.check COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-structure.py)
+add_test(NAME structure.self_test COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-structure.py --self-test)
+
 # The C++ API example of docs/, built and run.
 add_executable(plan_in_code ${PROJECT_SOURCE_DIR}/docs/examples/plan_in_code.cpp)
 target_link_libraries(plan_in_code PRIVATE varplan_core)

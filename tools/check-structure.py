@@ -21,9 +21,13 @@ INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.M)
 
 
 def tracked(*folders):
-    out = subprocess.run(["git", "-C", str(ROOT), "ls-files", *folders], check=True, capture_output=True,
-                         text=True).stdout.split()
-    return [f for f in out if f.endswith((".cpp", ".h"))]
+    """The C++ files git tracks in the folders; every C++ file there outside a checkout."""
+    if (ROOT / ".git").exists():
+        out = subprocess.run(["git", "-C", str(ROOT), "ls-files", *folders], check=True, capture_output=True,
+                             text=True).stdout.split()
+    else:
+        out = [str(p.relative_to(ROOT)) for f in folders for p in (ROOT / f).rglob("*") if p.is_file()]
+    return sorted(f for f in out if f.endswith((".cpp", ".h")))
 
 
 def long_functions(files):
@@ -44,9 +48,13 @@ def include_problems(files, allowed, what):
     problems = []
     for name in files:
         text = (ROOT / name).read_text()
+        owner = ROOT / "/".join(pathlib.Path(name).parts[:2])  # core/include, core/src, plugins/<name>
+        if name.startswith("core/"):
+            owner = ROOT / "core"
         for header in INCLUDE.findall(text):
-            local = (ROOT / name).parent / header
-            if not allowed(name, header, local.exists()):
+            local = ((ROOT / name).parent / header).resolve()
+            inside = local.exists() and local.is_relative_to(owner.resolve())
+            if not allowed(name, header, inside):
                 problems.append(f"{name}: includes \"{header}\" ({what})")
     return problems
 
@@ -63,15 +71,49 @@ def plugin_allows(name, header, local):
     return header == "mesh_loader.h" and name.split("/")[1] in ("fcl", "bullet", "urdf", "mesh_loader")
 
 
-def main():
+def self_test():
+    """The checker itself: a tree with one of each violation must give exactly those."""
+    import tempfile
+    global ROOT
+    with tempfile.TemporaryDirectory() as folder:
+        ROOT = pathlib.Path(folder)
+        files = {
+            "core/src/long.cpp": "int f() {\n" + "  int a = 0;\n" * 60 + "  return 0;\n}\n",
+            "core/src/short.cpp": "int g() {\n" + "  int a = 0;\n" * 57 + "  return 0;\n}\n",
+            "core/src/tool.cpp": '#include "varplan/commands.h"\n#include "varplan/plugin/errors.h"\n',
+            "plugins/a/a.cpp": '#include "a.h"\n#include "../b/b.h"\n#include "varplan/pipeline/planner.h"\n',
+            "plugins/a/a.h": "",
+            "plugins/b/b.h": "",
+        }
+        for name, text in files.items():
+            (ROOT / name).parent.mkdir(parents=True, exist_ok=True)
+            (ROOT / name).write_text(text)
+        found = problems()
+    expected = ["long.cpp:1: f has 63 lines", '"varplan/commands.h"', '"../b/b.h"', '"varplan/pipeline/planner.h"']
+    missing = [e for e in expected if not any(e in p for p in found)]
+    if missing or len(found) != len(expected):
+        print("check-structure: self-test failed; found:", *found, sep="\n  ")
+        return 1
+    print(f"check-structure: self-test found the {len(expected)} planted problems")
+    return 0
+
+
+def problems():
     core, plugins = tracked("core"), tracked("plugins")
-    problems = long_functions(tracked("core", "plugins", "tools"))
-    problems += include_problems(core, core_allows, "core includes only core headers")
-    problems += include_problems(plugins, plugin_allows, "a plugin includes core's interfaces and kits only")
-    for p in problems:
+    found = long_functions(tracked("core", "plugins", "tools"))
+    found += include_problems(core, core_allows, "core includes only core headers")
+    found += include_problems(plugins, plugin_allows, "a plugin includes core's interfaces and kits only")
+    return found
+
+
+def main():
+    if sys.argv[1:] == ["--self-test"]:
+        return self_test()
+    found = problems()
+    for p in found:
         print("check-structure: " + p)
-    print(f"check-structure: {len(problems)} problems")
-    return 1 if problems else 0
+    print(f"check-structure: {len(found)} problems")
+    return 1 if found else 0
 
 
 if __name__ == "__main__":

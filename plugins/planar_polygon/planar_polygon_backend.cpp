@@ -93,6 +93,19 @@ void PlanarPolygonBackend::pose(const std::vector<Eigen::Isometry3d>& link_poses
   }
 }
 
+/** Keeps the pair if it is closer than the best so far. */
+void keepCloser(DistanceResult& best, const ConvexDistance& d, double padding, const BodyRef& a,
+                const BodyRef& b) {
+  const double value = d.distance - padding;
+  if (value >= best.distance) return;
+  best.distance = value;
+  best.body_a = a;
+  best.body_b = b;
+  best.point_a = Eigen::Vector3d(d.point_a.x(), d.point_a.y(), 0.0);
+  best.point_b = Eigen::Vector3d(d.point_b.x(), d.point_b.y(), 0.0);
+  best.normal = Eigen::Vector3d(d.normal.x(), d.normal.y(), 0.0);
+}
+
 DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
                                            double ignore_above) const {
   thread_local Scratch scratch;
@@ -101,14 +114,7 @@ DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>&
   DistanceResult best;
   best.distance = std::numeric_limits<double>::infinity();
   auto consider = [&best](const ConvexDistance& d, double padding, const BodyRef& a, const BodyRef& b) {
-    const double value = d.distance - padding;
-    if (value >= best.distance) return;
-    best.distance = value;
-    best.body_a = a;
-    best.body_b = b;
-    best.point_a = Eigen::Vector3d(d.point_a.x(), d.point_a.y(), 0.0);
-    best.point_b = Eigen::Vector3d(d.point_b.x(), d.point_b.y(), 0.0);
-    best.normal = Eigen::Vector3d(d.normal.x(), d.normal.y(), 0.0);
+    keepCloser(best, d, padding, a, b);
   };
   // A pair whose box gap already exceeds what can matter is skipped unseen.
   auto skip = [&best, ignore_above](double lower_bound) {

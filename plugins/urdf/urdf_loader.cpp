@@ -218,26 +218,25 @@ std::vector<::urdf::JointConstSharedPtr> chooseJoints(const ::urdf::ModelInterfa
   return chosen;
 }
 
-}  // namespace
-
-std::unique_ptr<RobotModel> loadUrdf(const RobotSource& source) {
-  const std::string text = source.text.empty() ? readTextFile(source.file) : source.text;
-  const XmlDocument doc(source.file, text);
-  std::map<std::string, const TiXmlElement*> link_elements, joint_elements;
-  validateXml(doc, link_elements, joint_elements);
-
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  const ::urdf::ModelInterfaceSharedPtr model = ::urdf::parseURDF(text);
-  if (!model || !model->getRoot()) {
-    throw InputError(source.file.string(),
-                     "urdfdom rejected the URDF (a link with no parent other than the root, "
-                     "a cycle, or a malformed element)");
+/** A joint off the chosen chain is held at zero, or at the limit nearest it: folded into the origin. */
+void holdJoint(const ::urdf::Joint& joint, LinkNode& node) {
+  double held = 0.0;
+  if (joint.limits && joint.type != ::urdf::Joint::CONTINUOUS) {
+    held = std::clamp(0.0, joint.limits->lower, joint.limits->upper);
   }
-  const auto chosen = chooseJoints(*model, source);
+  if (node.kind == JointKind::Revolute) {
+    node.origin.rotate(Eigen::AngleAxisd(held, node.axis));
+  } else {
+    node.origin.translate(held * node.axis);
+  }
+}
 
-  TreeSpec spec;
+/** The links parent first (breadth first from the root), each with its joint and bodies. */
+std::map<std::string, int> addLinks(const XmlDocument& doc, const ::urdf::ModelInterface& model,
+                                    const std::map<std::string, const TiXmlElement*>& link_elements,
+                                    const std::vector<::urdf::JointConstSharedPtr>& chosen, TreeSpec& spec) {
   std::map<std::string, int> index;
-  std::vector<::urdf::LinkConstSharedPtr> order{model->getRoot()};
+  std::vector<::urdf::LinkConstSharedPtr> order{model.getRoot()};
   for (std::size_t i = 0; i < order.size(); ++i) {
     for (const auto& child : order[i]->child_links) order.push_back(child);
   }
@@ -245,31 +244,21 @@ std::unique_ptr<RobotModel> loadUrdf(const RobotSource& source) {
   for (const auto& link : order) {
     LinkNode node;
     node.name = link->name;
-    double radius = 0.0;
     if (const auto& joint = link->parent_joint) {
       node.parent = index.at(joint->parent_link_name);
       node.origin = toIsometry(joint->parent_to_joint_origin_transform);
-      if (isMovable(joint->type)) {
+      if (isMovable(joint->type))
         node.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z).normalized();
-      }
       node.kind = joint->type == ::urdf::Joint::PRISMATIC ? JointKind::Prismatic : JointKind::Revolute;
       const auto found = std::find(chosen.begin(), chosen.end(), joint);
       if (found != chosen.end()) {
         node.joint = static_cast<int>(found - chosen.begin());
       } else if (isMovable(joint->type)) {
-        // Held off the chain: at zero, or at the limit nearest it.
-        double held = 0.0;
-        if (joint->limits && joint->type != ::urdf::Joint::CONTINUOUS) {
-          held = std::clamp(0.0, joint->limits->lower, joint->limits->upper);
-        }
-        if (node.kind == JointKind::Revolute) {
-          node.origin.rotate(Eigen::AngleAxisd(held, node.axis));
-        } else {
-          node.origin.translate(held * node.axis);
-        }
+        holdJoint(*joint, node);
       }
       node.rigid_group = node.joint >= 0 ? ++groups : spec.links[std::size_t(node.parent)].rigid_group;
     }
+    double radius = 0.0;
     int c = 0;
     for (const auto& collision : link->collision_array) {
       node.bodies.push_back(toBody(doc, link_elements.at(link->name), link->name, *collision, c++, radius));
@@ -278,24 +267,26 @@ std::unique_ptr<RobotModel> loadUrdf(const RobotSource& source) {
     spec.links.push_back(std::move(node));
     spec.body_radius.push_back(radius);
   }
+  return index;
+}
+
+void addJoints(const std::vector<::urdf::JointConstSharedPtr>& chosen,
+               const std::map<std::string, int>& index, TreeSpec& spec) {
   for (const auto& joint : chosen) {
     JointSpec j;
     j.name = joint->name;
     j.kind = joint->type == ::urdf::Joint::PRISMATIC ? JointKind::Prismatic : JointKind::Revolute;
     const double inf = std::numeric_limits<double>::infinity();
     j.limit = {-inf, inf};
-    if (joint->type != ::urdf::Joint::CONTINUOUS && joint->limits) {
+    if (joint->type != ::urdf::Joint::CONTINUOUS && joint->limits)
       j.limit = {joint->limits->lower, joint->limits->upper};
-    }
     j.child_link = index.at(joint->child_link_name);
     spec.joints.push_back(j);
   }
-  if (spec.joints.empty())
-    throw InputError(source.file.string(), "the robot has no moving joint to plan for");
-  if (std::all_of(spec.links.begin(), spec.links.end(), [](const LinkNode& l) { return l.bodies.empty(); })) {
-    throw InputError(source.file.string(), "no link has <collision> geometry: there is nothing to check");
-  }
+}
 
+/** The SRDF's disabled pairs and the problem's allowed_collisions. */
+void addAllowedPairs(const RobotSource& source, const std::map<std::string, int>& index, TreeSpec& spec) {
   if (!source.srdf.empty()) {
     for (const auto& [a, b] : readDisabledCollisions(source.srdf)) {
       if (index.count(a) && index.count(b)) spec.allowed_pairs.emplace_back(index.at(a), index.at(b));
@@ -310,6 +301,32 @@ std::unique_ptr<RobotModel> loadUrdf(const RobotSource& source) {
     }
     spec.allowed_pairs.emplace_back(index.at(a), index.at(b));
   }
+}
+
+}  // namespace
+
+std::unique_ptr<RobotModel> loadUrdf(const RobotSource& source) {
+  const std::string text = source.text.empty() ? readTextFile(source.file) : source.text;
+  const XmlDocument doc(source.file, text);
+  std::map<std::string, const TiXmlElement*> link_elements, joint_elements;
+  validateXml(doc, link_elements, joint_elements);
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  const ::urdf::ModelInterfaceSharedPtr model = ::urdf::parseURDF(text);
+  if (!model || !model->getRoot()) {
+    throw InputError(source.file.string(),
+                     "urdfdom rejected the URDF (a link with no parent other than the root, "
+                     "a cycle, or a malformed element)");
+  }
+  const auto chosen = chooseJoints(*model, source);
+  TreeSpec spec;
+  const std::map<std::string, int> index = addLinks(doc, *model, link_elements, chosen, spec);
+  addJoints(chosen, index, spec);
+  if (spec.joints.empty())
+    throw InputError(source.file.string(), "the robot has no moving joint to plan for");
+  if (std::all_of(spec.links.begin(), spec.links.end(), [](const LinkNode& l) { return l.bodies.empty(); })) {
+    throw InputError(source.file.string(), "no link has <collision> geometry: there is nothing to check");
+  }
+  addAllowedPairs(source, index, spec);
   return std::make_unique<UrdfModel>(std::move(spec));
 }
 

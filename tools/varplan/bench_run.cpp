@@ -69,7 +69,8 @@ void addStages(const nlohmann::json& result, nlohmann::json& row) {
   row["seed_least_distance"] = field(seed, "min_distance");
   row["seed_points"] = field(seed, "points");
   row["seed_s"] = field(seed, "time_s").is_number() ? field(seed, "time_s") : nlohmann::json(0.0);
-  row["optimiser_s"] = field(optimized, "time_s").is_number() ? field(optimized, "time_s") : nlohmann::json(0.0);
+  row["optimiser_s"] =
+      field(optimized, "time_s").is_number() ? field(optimized, "time_s") : nlohmann::json(0.0);
   row["iterations"] = field(optimized, "iterations");
   row["rounds"] = field(optimized, "rounds");
   row["stopped_by"] = field(optimized, "stopped_by");
@@ -79,7 +80,8 @@ void addStages(const nlohmann::json& result, nlohmann::json& row) {
 
 }  // namespace
 
-nlohmann::json runInChild(const BenchRun& run, const fs::path& self, const fs::path& scratch, const Auditor& auditor) {
+nlohmann::json runInChild(const BenchRun& run, const fs::path& self, const fs::path& scratch,
+                          const Auditor& auditor) {
   const fs::path json = scratch / "result.json";
   fs::remove(json);
   std::vector<std::string> argv{self.string(), "plan", run.file, "--quiet", "--json", json.string()};
@@ -88,9 +90,9 @@ nlohmann::json runInChild(const BenchRun& run, const fs::path& self, const fs::p
   const Spawned child = spawn(argv);
   const double wall = secondsSince(start);
   const nlohmann::json result = readJson(json);
-  nlohmann::json row{{"problem", run.problem}, {"file", run.file},   {"pipeline", run.pipeline.first},
-                     {"seed", run.seed},       {"exit", child.code}, {"wall_s", wall},
-                     {"max_rss_mb", child.max_rss_mb}};
+  nlohmann::json row{
+      {"problem", run.problem}, {"file", run.file}, {"pipeline", run.pipeline.first}, {"seed", run.seed},
+      {"exit", child.code},     {"wall_s", wall},   {"max_rss_mb", child.max_rss_mb}};
   const std::string plan_status = result.value("status", std::string("exit ") + std::to_string(child.code));
   row["plan_status"] = plan_status;
   std::string status = plan_status;

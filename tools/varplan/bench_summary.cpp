@@ -19,8 +19,8 @@ double quantile(std::vector<double> values, double q) {
 std::string spread(const std::vector<double>& values, int digits) {
   if (values.empty()) return "-";
   std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << quantile(values, 0.5) << " [" << quantile(values, 0.25) << ", "
-      << quantile(values, 0.75) << "]";
+  out << std::fixed << std::setprecision(digits) << quantile(values, 0.5) << " [" << quantile(values, 0.25)
+      << ", " << quantile(values, 0.75) << "]";
   return out.str();
 }
 
@@ -50,14 +50,15 @@ std::string benchSummary(const std::vector<nlohmann::json>& rows, const std::vec
     cell.optimiser_s.push_back(number(row, "optimiser_s"));
   }
   std::ostringstream summary;
-  summary << "| problem | pipeline | success | length, median [IQR] | least distance, median [IQR] | seed s | "
-             "optimiser s | wall s |\n|---|---|---|---|---|---|---|---|\n";
+  summary
+      << "| problem | pipeline | success | length, median [IQR] | least distance, median [IQR] | seed s | "
+         "optimiser s | wall s |\n|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : problems) {
     for (const Pipeline& pipeline : pipelines) {
       const Cell& c = cells[{name, pipeline.first}];
       summary << "| " << name << " | " << pipeline.first << " | " << c.successes << "/" << c.runs << " | "
-              << spread(c.length, 2) << " | " << spread(c.clearance, 4) << " | " << spread(c.seed_s, 2) << " | "
-              << spread(c.optimiser_s, 2) << " | " << spread(c.wall_s, 2) << " |\n";
+              << spread(c.length, 2) << " | " << spread(c.clearance, 4) << " | " << spread(c.seed_s, 2)
+              << " | " << spread(c.optimiser_s, 2) << " | " << spread(c.wall_s, 2) << " |\n";
     }
   }
   return summary.str();

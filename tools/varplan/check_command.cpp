@@ -68,7 +68,8 @@ int runCheck(const CheckArguments& args, std::ostream& out, std::ostream& err) {
 
 Command addCheckCommand(CLI::App& app) {
   auto args = std::make_shared<CheckArguments>();
-  CLI::App* cmd = app.add_subcommand("check", "validate a problem and its files; report start/goal clearance");
+  CLI::App* cmd =
+      app.add_subcommand("check", "validate a problem and its files; report start/goal clearance");
   cmd->add_option("problem", args->problem, "problem YAML file")->required();
   cmd->add_option("--set", args->sets, "override a problem key: section.key=value")->take_all();
   cmd->add_option("--path", args->path,

@@ -124,86 +124,91 @@ std::string relativePath(const fs::path& target, const fs::path& from_folder) {
   return fs::relative(fs::absolute(target), fs::absolute(from_folder)).string();
 }
 
+/** One world line per primitive, poses composed; counts them in out.objects. */
+std::string worldObjects(const fs::path& file, const YAML::Node& scene, MoveItImport& out) {
+  std::string objects;
+  const YAML::Node list = need(file, scene, "world")["collision_objects"];
+  if (!list) return objects;
+  for (const YAML::Node& object : list) {
+    const std::string id = need(file, object, "id").as<std::string>();
+    const Eigen::Isometry3d base =
+        object["pose"] ? readPose(file, object["pose"]) : Eigen::Isometry3d::Identity();
+    if (object["meshes"] && object["meshes"].size() > 0) {
+      throw InputError(at(file, object["meshes"]), "object '" + id + "': meshes are not supported");
+    }
+    const YAML::Node primitives = object["primitives"];
+    const YAML::Node poses = object["primitive_poses"];
+    if (!primitives) continue;
+    if (!poses || poses.size() != primitives.size()) {
+      throw InputError(at(file, object), "object '" + id + "': one primitive_pose per primitive");
+    }
+    for (std::size_t k = 0; k < primitives.size(); ++k) {
+      const std::string name = primitives.size() == 1 ? id : id + "_" + std::to_string(k);
+      objects += objectLine(file, name, primitives[k], base * readPose(file, poses[k]));
+      ++out.objects;
+    }
+  }
+  return objects;
+}
+
+/** The allowed pairs of the collision matrix among the robot's links, as YAML list lines. */
+std::string allowedPairs(const fs::path& file, const YAML::Node& scene, const RobotModel& robot,
+                         MoveItImport& out) {
+  std::set<std::string> links;
+  for (int l = 0; l < robot.linkCount(); ++l) links.insert(robot.linkName(l));
+  std::string allowed;
+  const YAML::Node acm = scene["allowed_collision_matrix"];
+  if (!acm) return allowed;
+  const YAML::Node names = need(file, acm, "entry_names");
+  const YAML::Node rows = need(file, acm, "entry_values");
+  if (rows.size() != names.size()) throw InputError(at(file, rows), "one row per entry name");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const YAML::Node row = rows[i]["enabled"] ? rows[i]["enabled"] : rows[i];
+    if (row.size() != names.size()) throw InputError(at(file, row), "one value per entry name");
+    for (std::size_t j = i + 1; j < names.size(); ++j) {
+      const std::string a = names[i].as<std::string>(), b = names[j].as<std::string>();
+      if (row[j].as<bool>() && links.count(a) && links.count(b)) {
+        allowed += "  - [" + a + ", " + b + "]\n";
+        ++out.allowed_pairs;
+      }
+    }
+  }
+  return allowed;
+}
+
+/** Start (from the start state) and goal (from the one joint goal constraint), by joint name. */
+std::pair<std::vector<double>, std::vector<double>> startAndGoal(const fs::path& file, const YAML::Node& plan,
+                                                                 const RobotModel& robot) {
+  const YAML::Node joint_state = need(file, need(file, plan, "start_state"), "joint_state");
+  const std::vector<double> start =
+      forRobot(file, joint_state,
+               jointValues(file, need(file, joint_state, "name"), need(file, joint_state, "position")), robot,
+               "start_state");
+  const YAML::Node goals = need(file, plan, "goal_constraints");
+  if (!goals.IsSequence() || goals.size() != 1)
+    throw InputError(at(file, goals), "expected exactly one goal constraint");
+  std::map<std::string, double> goal_values;
+  for (const YAML::Node& c : need(file, goals[0], "joint_constraints")) {
+    goal_values[need(file, c, "joint_name").as<std::string>()] =
+        detail::toNumber(need(file, c, "position"), at(file, c));
+  }
+  return {start, forRobot(file, goals[0], goal_values, robot, "goal_constraints")};
+}
+
 }  // namespace
 
 MoveItImport importMoveIt(const MoveItImportRequest& request, const RobotModel& robot) {
   const YAML::Node scene = detail::loadYamlFile(request.scene);
   const YAML::Node plan = detail::loadYamlFile(request.request);
   MoveItImport out;
-
   try {
-    // World: one object per primitive, poses composed.
-    std::string objects;
-    const YAML::Node world = need(request.scene, scene, "world");
-    if (const YAML::Node list = world["collision_objects"]) {
-      for (const YAML::Node& object : list) {
-        const std::string id = need(request.scene, object, "id").as<std::string>();
-        const Eigen::Isometry3d base =
-            object["pose"] ? readPose(request.scene, object["pose"]) : Eigen::Isometry3d::Identity();
-        if (object["meshes"] && object["meshes"].size() > 0) {
-          throw InputError(at(request.scene, object["meshes"]),
-                           "object '" + id + "': meshes are not supported");
-        }
-        const YAML::Node primitives = object["primitives"];
-        const YAML::Node poses = object["primitive_poses"];
-        if (!primitives) continue;
-        if (!poses || poses.size() != primitives.size()) {
-          throw InputError(at(request.scene, object),
-                           "object '" + id + "': one primitive_pose per primitive");
-        }
-        for (std::size_t k = 0; k < primitives.size(); ++k) {
-          const std::string name = primitives.size() == 1 ? id : id + "_" + std::to_string(k);
-          objects += objectLine(request.scene, name, primitives[k], base * readPose(request.scene, poses[k]));
-          ++out.objects;
-        }
-      }
-    }
+    const std::string objects = worldObjects(request.scene, scene, out);
     out.world_file = request.output.parent_path() / (request.output.stem().string() + ".world.yaml");
     out.world_yaml = "# imported by varplan import-moveit from " + request.scene.filename().string() +
                      "\nframe: world\nobjects:\n" + (objects.empty() ? "  []\n" : objects);
     if (objects.empty()) out.world_yaml = "frame: world\nobjects: []\n";
-
-    // Allowed pairs of the collision matrix, among the robot's links.
-    std::set<std::string> links;
-    for (int l = 0; l < robot.linkCount(); ++l) links.insert(robot.linkName(l));
-    std::string allowed;
-    if (const YAML::Node acm = scene["allowed_collision_matrix"]) {
-      const YAML::Node names = need(request.scene, acm, "entry_names");
-      const YAML::Node rows = need(request.scene, acm, "entry_values");
-      if (rows.size() != names.size()) throw InputError(at(request.scene, rows), "one row per entry name");
-      for (std::size_t i = 0; i < names.size(); ++i) {
-        const YAML::Node row = rows[i]["enabled"] ? rows[i]["enabled"] : rows[i];
-        if (row.size() != names.size()) throw InputError(at(request.scene, row), "one value per entry name");
-        for (std::size_t j = i + 1; j < names.size(); ++j) {
-          const std::string a = names[i].as<std::string>(), b = names[j].as<std::string>();
-          if (row[j].as<bool>() && links.count(a) && links.count(b)) {
-            allowed += "  - [" + a + ", " + b + "]\n";
-            ++out.allowed_pairs;
-          }
-        }
-      }
-    }
-
-    // Start and goal by joint name.
-    const YAML::Node joint_state =
-        need(request.request, need(request.request, plan, "start_state"), "joint_state");
-    const std::vector<double> start =
-        forRobot(request.request, joint_state,
-                 jointValues(request.request, need(request.request, joint_state, "name"),
-                             need(request.request, joint_state, "position")),
-                 robot, "start_state");
-    const YAML::Node goals = need(request.request, plan, "goal_constraints");
-    if (!goals.IsSequence() || goals.size() != 1) {
-      throw InputError(at(request.request, goals), "expected exactly one goal constraint");
-    }
-    std::map<std::string, double> goal_values;
-    for (const YAML::Node& c : need(request.request, goals[0], "joint_constraints")) {
-      goal_values[need(request.request, c, "joint_name").as<std::string>()] =
-          detail::toNumber(need(request.request, c, "position"), at(request.request, c));
-    }
-    const std::vector<double> goal =
-        forRobot(request.request, goals[0], goal_values, robot, "goal_constraints");
-
+    const std::string allowed = allowedPairs(request.scene, scene, robot, out);
+    const auto [start, goal] = startAndGoal(request.request, plan, robot);
     const fs::path folder =
         request.output.parent_path().empty() ? fs::path(".") : request.output.parent_path();
     std::string problem = "# imported by varplan import-moveit from " + request.scene.filename().string() +

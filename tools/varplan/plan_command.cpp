@@ -55,7 +55,8 @@ void emit(const nlohmann::json& document, const std::string& json_path, std::ost
 /** Several seeds on a thread pool; the best run is the result. */
 PlanResult planSeveral(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options,
                        double max_step, nlohmann::json& document) {
-  if (options.progress) options.progress("multi-start: " + std::to_string(problem.multi_start.seeds) + " seeds");
+  if (options.progress)
+    options.progress("multi-start: " + std::to_string(problem.multi_start.seeds) + " seeds");
   MultiStartResult runs = planMultiStart(problem, registry, options);
   if (max_step > 0.0) {
     for (StartRun& run : runs.runs) {
@@ -82,7 +83,8 @@ void addDiagnostics(const PlanArguments& args, const Problem& problem, const Plu
   }
   if (args.history && document["optimized"].is_object()) {
     nlohmann::json paths = nlohmann::json::array();
-    for (const Path& path : thinned(history)) paths.push_back(pathJson(toProblemPath(problem, *scene.robot, path)));
+    for (const Path& path : thinned(history))
+      paths.push_back(pathJson(toProblemPath(problem, *scene.robot, path)));
     document["optimized"]["history"] = paths;
   }
 }
@@ -91,7 +93,8 @@ int planAndReport(const PlanArguments& args, std::ostream& out, std::ostream& er
   const PluginRegistry registry = loadRegistry();
   const Problem problem = loadProblem(args.problem, args.sets);
   PlanOptions options;
-  if (!args.quiet) options.progress = [&err](const std::string& message) { err << "varplan: " << message << '\n'; };
+  if (!args.quiet)
+    options.progress = [&err](const std::string& message) { err << "varplan: " << message << '\n'; };
   std::vector<Path> history;
   if (args.history) options.on_iterate = [&history](int, const Path& path) { history.push_back(path); };
   nlohmann::json document;
@@ -139,7 +142,8 @@ Command addPlanCommand(CLI::App& app) {
   cmd->add_option("--json", args->json, "write the result JSON here instead of stdout");
   cmd->add_option("--svg", args->svg, "write an SVG picture of the plan (planar robots)");
   cmd->add_option("--set", args->sets, "override a problem key: section.key=value")->take_all();
-  cmd->add_option("--max-step", args->max_step, "densify the path: no joint moves more than this (angle_unit)");
+  cmd->add_option("--max-step", args->max_step,
+                  "densify the path: no joint moves more than this (angle_unit)");
   cmd->add_flag("--quiet", args->quiet, "no progress messages on stderr");
   cmd->add_flag("--history", args->history,
                 "add optimized.history: the path after accepted relaxation iterations (at most 25)");

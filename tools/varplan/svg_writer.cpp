@@ -60,71 +60,70 @@ class Canvas {
   double scale_;
 };
 
-}  // namespace
-
-std::string planSvg(const Problem& problem, const Scene& scene, const PlanResult& result) {
-  const RobotModel& robot = *scene.robot;
-  if (!robot.isPlanar()) throw InputError("--svg", "an SVG picture needs a planar robot");
-  auto internal = [&](const Path& path) {
-    std::vector<Configuration> out;
-    for (const Configuration& q : path) {
-      out.push_back(toInternal(problem, robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
-    }
-    return out;
-  };
-  const Path final_path = internal(result.path);
-  const Path seed_path = internal(result.seed_path);
-  std::vector<Point> ee_final, ee_seed;
-  for (const Configuration& q : final_path) ee_final.push_back(endEffector(robot, q));
-  for (const Configuration& q : seed_path) ee_seed.push_back(endEffector(robot, q));
-
+/** What the picture shows, in world coordinates. */
+struct Drawing {
+  std::vector<std::vector<Point>> obstacles, poses;
+  std::vector<Point> ee_seed, ee_final;
+  std::optional<PlanarBounds> bounds;
   Point lo = Point::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  auto grow = [&](const std::vector<Point>& ps) {
+
+  void grow(const std::vector<Point>& ps) {
     for (const Point& p : ps) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-  };
-  std::vector<std::vector<Point>> obstacles;
+  }
+};
+
+Drawing drawing(const Problem& problem, const Scene& scene, const PlanResult& result) {
+  const RobotModel& robot = *scene.robot;
+  Drawing d;
+  const Path final_path = toInternalPath(problem, robot, result.path);
+  const Path seed_path = toInternalPath(problem, robot, result.seed_path);
+  for (const Configuration& q : final_path) d.ee_final.push_back(endEffector(robot, q));
+  for (const Configuration& q : seed_path) d.ee_seed.push_back(endEffector(robot, q));
   for (const Body& body : scene.backend->world().obstacles)
-    obstacles.push_back(outline(body, Eigen::Isometry3d::Identity()));
-  for (const auto& o : obstacles) grow(o);
-  grow(ee_final);
-  grow(ee_seed);
-  const auto& bounds = scene.backend->world().bounds;
-  if (bounds) grow({bounds->min, bounds->max});
-  std::vector<std::vector<Point>> poses;
+    d.obstacles.push_back(outline(body, Eigen::Isometry3d::Identity()));
   const Path& drawn = final_path.empty() ? seed_path : final_path;
   for (int k = 0; k < kRobotPoses && !drawn.empty(); ++k) {
     const std::size_t index = (drawn.size() - 1) * static_cast<std::size_t>(k) / (kRobotPoses - 1);
     const std::vector<Eigen::Isometry3d> frames = robot.linkPoses(drawn[index]);
     for (int link = 0; link < robot.linkCount(); ++link) {
-      for (const Body& body : robot.linkBodies(link)) poses.push_back(outline(body, frames[link]));
+      for (const Body& body : robot.linkBodies(link)) d.poses.push_back(outline(body, frames[link]));
     }
   }
-  for (const auto& p : poses) grow(p);
-  const Point margin = Point::Constant(0.05 * std::max(hi.x() - lo.x(), hi.y() - lo.y()) + 1e-9);
-  Canvas canvas(lo - margin, hi + margin);
+  for (const auto& o : d.obstacles) d.grow(o);
+  for (const auto& p : d.poses) d.grow(p);
+  d.grow(d.ee_final);
+  d.grow(d.ee_seed);
+  d.bounds = scene.backend->world().bounds;
+  if (d.bounds) d.grow({d.bounds->min, d.bounds->max});
+  return d;
+}
 
+}  // namespace
+
+std::string planSvg(const Problem& problem, const Scene& scene, const PlanResult& result) {
+  if (!scene.robot->isPlanar()) throw InputError("--svg", "an SVG picture needs a planar robot");
+  const Drawing d = drawing(problem, scene, result);
+  const Point margin = Point::Constant(0.05 * std::max(d.hi.x() - d.lo.x(), d.hi.y() - d.lo.y()) + 1e-9);
+  Canvas canvas(d.lo - margin, d.hi + margin);
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << canvas.width() << "\" height=\""
       << canvas.height() << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  if (bounds) {
-    svg << "<polygon points=\""
-        << canvas.points({bounds->min,
-                          {bounds->max.x(), bounds->min.y()},
-                          bounds->max,
-                          {bounds->min.x(), bounds->max.y()}})
+  if (d.bounds) {
+    const Point a = d.bounds->min, b = d.bounds->max;
+    svg << "<polygon points=\"" << canvas.points({a, {b.x(), a.y()}, b, {a.x(), b.y()}})
         << "\" fill=\"none\" stroke=\"black\" stroke-width=\"2\"/>\n";
   }
-  for (const auto& o : obstacles) svg << "<polygon points=\"" << canvas.points(o) << "\" fill=\"#888\"/>\n";
-  for (const auto& p : poses) {
+  for (const auto& o : d.obstacles) svg << "<polygon points=\"" << canvas.points(o) << "\" fill=\"#888\"/>\n";
+  for (const auto& p : d.poses) {
     svg << "<polygon points=\"" << canvas.points(p)
         << "\" fill=\"#4a90d9\" fill-opacity=\"0.25\" stroke=\"#1f5fa8\"/>\n";
   }
-  svg << "<polyline points=\"" << canvas.points(ee_seed)
+  svg << "<polyline points=\"" << canvas.points(d.ee_seed)
       << "\" fill=\"none\" stroke=\"#d9534f\" stroke-dasharray=\"6 4\" stroke-width=\"2\"/>\n";
-  svg << "<polyline points=\"" << canvas.points(ee_final)
+  svg << "<polyline points=\"" << canvas.points(d.ee_final)
       << "\" fill=\"none\" stroke=\"#1a7f37\" stroke-width=\"2.5\"/>\n";
   svg << "<text x=\"10\" y=\"20\" font-family=\"sans-serif\" font-size=\"14\">"
       << problem.file.filename().string()

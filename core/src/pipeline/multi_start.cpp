@@ -39,36 +39,48 @@ bool sameTopology(const PathChecker& checker, const Path& a, const Path& b, int 
   return true;
 }
 
-MultiStartResult planMultiStart(const Problem& problem, const PluginRegistry& registry,
-                                const PlanOptions& options) {
-  MultiStartResult out;
-  const bool optimise = problem.plugins.solver != "none";
+namespace {
+
+/** The runs: seeds rng_seed, rng_seed + 1, ...; and, when optimising, the straight segment
+ *  with the smooth penalty (one more topology at little cost). */
+std::vector<Problem> startProblems(const Problem& problem, MultiStartResult& out) {
   std::vector<Problem> problems;
   for (int k = 0; k < problem.multi_start.seeds; ++k) {
     Problem p = problem;
     p.rng_seed = problem.rng_seed + static_cast<std::uint64_t>(k);
     problems.push_back(std::move(p));
-    out.runs.push_back(
-        {problem.plugins.seed, problem.rng_seed + static_cast<std::uint64_t>(k), {}, false, -1, 0.0});
+    out.runs.push_back({problem.plugins.seed, problems.back().rng_seed, {}, false, -1, 0.0});
   }
-  if (optimise && problem.plugins.seed != "straight_line") {
+  if (problem.plugins.solver != "none" && problem.plugins.seed != "straight_line") {
     Problem p = problem;
     p.plugins.seed = "straight_line";
     p.variational.potential = PotentialKind::Smooth;
     problems.push_back(std::move(p));
     out.runs.push_back({"straight_line+smooth", problem.rng_seed, {}, false, -1, 0.0});
   }
-  // Validate once on this thread, so that bad input is an InputError, not a failed run.
-  (void)resolvePlugins(problem, registry);
+  return problems;
+}
 
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const int wanted = problem.multi_start.threads > 0 ? problem.multi_start.threads : static_cast<int>(cores);
-  out.threads = std::max(1, std::min<int>(wanted, static_cast<int>(problems.size())));
+/** The caller's thread watches the clock while the workers run; true if the budget cut them short. */
+bool watchBudget(double seconds, std::chrono::steady_clock::time_point start,
+                 const std::atomic<std::size_t>& finished, std::size_t total, const CancelToken* caller,
+                 CancelToken& budget) {
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(seconds));
+  while (finished.load() < total && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (caller && caller->cancelled()) break;
+  }
+  if (finished.load() >= total) return false;
+  budget.cancel();
+  return true;
+}
+
+/** Every run on a pool of threads; the first exception cancels the rest and is rethrown. */
+void runOnPool(const std::vector<Problem>& problems, const PluginRegistry& registry,
+               const PlanOptions& options, double time_budget, MultiStartResult& out) {
   CancelToken budget;
   const auto start = std::chrono::steady_clock::now();
-  const bool has_budget = problem.multi_start.time_budget > 0.0;
-  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                    std::chrono::duration<double>(problem.multi_start.time_budget));
   std::atomic<std::size_t> next{0}, finished{0};
   std::mutex failure_mutex;
   std::exception_ptr failure;
@@ -90,22 +102,16 @@ MultiStartResult planMultiStart(const Problem& problem, const PluginRegistry& re
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < out.threads; ++t) pool.emplace_back(worker);
-  if (has_budget) {
-    // The caller's thread watches the clock while the workers run.
-    while (finished.load() < problems.size() && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      if (options.cancel && options.cancel->cancelled()) break;
-    }
-    if (finished.load() < problems.size()) {
-      out.budget_exhausted = true;
-      budget.cancel();
-    }
+  if (time_budget > 0.0) {
+    out.budget_exhausted = watchBudget(time_budget, start, finished, problems.size(), options.cancel, budget);
   }
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.wall_s = secondsSince(start);
+}
 
-  // Selection and grouping on this thread, in run order: deterministic.
+/** Selection and grouping on the caller's thread, in run order: deterministic. */
+void groupByTopology(const Problem& problem, const PluginRegistry& registry, MultiStartResult& out) {
   const Scene scene = buildScene(problem, registry);
   std::vector<Path> representatives;
   std::vector<int> best_of_group;
@@ -134,6 +140,21 @@ MultiStartResult planMultiStart(const Problem& problem, const PluginRegistry& re
     const double la = out.runs[std::size_t(a)].length, lb = out.runs[std::size_t(b)].length;
     return la < lb || (la == lb && a < b);
   });
+}
+
+}  // namespace
+
+MultiStartResult planMultiStart(const Problem& problem, const PluginRegistry& registry,
+                                const PlanOptions& options) {
+  MultiStartResult out;
+  const std::vector<Problem> problems = startProblems(problem, out);
+  // Validate once on this thread, so that bad input is an InputError, not a failed run.
+  (void)resolvePlugins(problem, registry);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int wanted = problem.multi_start.threads > 0 ? problem.multi_start.threads : static_cast<int>(cores);
+  out.threads = std::max(1, std::min<int>(wanted, static_cast<int>(problems.size())));
+  runOnPool(problems, registry, options, problem.multi_start.time_budget, out);
+  groupByTopology(problem, registry, out);
   return out;
 }
 

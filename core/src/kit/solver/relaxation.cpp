@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace varplan {
 namespace {
@@ -15,6 +16,38 @@ Eigen::VectorXd rowScale(const Eigen::SparseMatrix<double>& jacobian) {
   }
   for (Eigen::Index i = 0; i < largest.size(); ++i) largest[i] = largest[i] > 0.0 ? 1.0 / largest[i] : 1.0;
   return largest;
+}
+
+/** A reason to stop before the next step, or nothing. */
+std::optional<BvpStop> stopBeforeStep(const BvpResult& result, double last_step, int iteration,
+                                      const BvpOptions& options) {
+  if (result.residual_norm < options.tolerance && last_step < options.tolerance) return BvpStop::Converged;
+  if (iteration >= options.max_iterations) return BvpStop::MaxIterations;
+  if (options.termination.cancelled()) return BvpStop::Cancelled;
+  if (options.termination.timedOut()) return BvpStop::TimeLimit;
+  return std::nullopt;
+}
+
+/** The proposed step, halved until the problem admits the iterate (every iterate
+ *  collision-free, as the paper keeps them); nothing when even a tiny fraction is refused. */
+std::optional<Eigen::MatrixXd> admissibleStep(const BoundaryValueProblem& problem, const FdeLayout& layout,
+                                              const Eigen::MatrixXd& initial, const Eigen::VectorXd& x,
+                                              const Eigen::VectorXd& proposed, BvpResult& result) {
+  const Eigen::VectorXd direction = proposed - x;
+  auto propose = [&](double f) {
+    Eigen::MatrixXd Z = layout.unpack(x + f * direction, initial);
+    problem.project(Z);  // bounded steps: never outside the problem's bounds
+    return Z;
+  };
+  double fraction = 1.0;
+  Eigen::MatrixXd candidate = propose(1.0);
+  while (!problem.admissible(candidate)) {
+    ++result.refused_steps;
+    fraction *= 0.5;
+    if (fraction < kMinStepFraction) return std::nullopt;
+    candidate = propose(fraction);
+  }
+  return candidate;
 }
 
 }  // namespace
@@ -37,26 +70,14 @@ BvpResult relax(const BoundaryValueProblem& problem, const Eigen::MatrixXd& init
     state.jacobian = fdeJacobian(problem, layout, Z);
     state.row_scale = rowScale(state.jacobian);
     result.residual_norm = state.residual.cwiseProduct(state.row_scale).cwiseAbs().maxCoeff();
-    if (result.residual_norm < options.tolerance && last_step < options.tolerance) {
-      result.stopped_by = BvpStop::Converged;
-      return result;
-    }
-    if (iteration >= options.max_iterations) {
-      result.stopped_by = BvpStop::MaxIterations;
-      return result;
-    }
-    if (options.termination.cancelled()) {
-      result.stopped_by = BvpStop::Cancelled;
-      return result;
-    }
-    if (options.termination.timedOut()) {
-      result.stopped_by = BvpStop::TimeLimit;
+    if (auto stop = stopBeforeStep(result, last_step, iteration, options)) {
+      result.stopped_by = *stop;
       return result;
     }
     const ProposedStep proposal = step(state);
     if (!proposal.x && !proposal.numerical_failure && result.residual_norm < options.tolerance) {
-      // The residual test holds and no further step can be taken: the step test holds too.
-      result.stopped_by = BvpStop::Converged;
+      result.stopped_by =
+          BvpStop::Converged;  // the residual test holds and no step is left: so does the step test
       return result;
     }
     if (!proposal.x || !proposal.x->allFinite()) {
@@ -64,28 +85,17 @@ BvpResult relax(const BoundaryValueProblem& problem, const Eigen::MatrixXd& init
       result.message = proposal.failure.empty() ? "the step could not be computed" : proposal.failure;
       return result;
     }
-    const Eigen::VectorXd direction = *proposal.x - state.x;
-    double fraction = 1.0;
-    auto propose = [&](double f) {
-      Eigen::MatrixXd Z = layout.unpack(state.x + f * direction, initial);
-      problem.project(Z);  // bounded steps: never outside the problem's bounds
-      return Z;
-    };
-    Eigen::MatrixXd candidate = propose(1.0);
-    while (!problem.admissible(candidate)) {
-      ++result.refused_steps;
-      fraction *= 0.5;
-      if (fraction < kMinStepFraction) {
-        result.stopped_by = BvpStop::NoProgress;
-        result.message = "every shortened step was refused (it would collide)";
-        return result;
-      }
-      candidate = propose(fraction);
+    const std::optional<Eigen::MatrixXd> candidate =
+        admissibleStep(problem, layout, initial, state.x, *proposal.x, result);
+    if (!candidate) {
+      result.stopped_by = BvpStop::NoProgress;
+      result.message = "every shortened step was refused (it would collide)";
+      return result;
     }
-    const Eigen::VectorXd next = layout.pack(candidate);
+    const Eigen::VectorXd next = layout.pack(*candidate);
     last_step = (next - state.x).cwiseAbs().maxCoeff();
     state.x = next;
-    result.Z = candidate;
+    result.Z = *candidate;
     result.iterations = iteration + 1;
     if (options.on_iterate) options.on_iterate(result.iterations, result.Z);
   }
