@@ -21,6 +21,10 @@ foreach(broken broken_abi not_a_plugin throwing)
 endforeach()
 
 add_executable(varplan_tests
+  conformance/robot_model_conformance.cpp
+  conformance/collision_backend_conformance.cpp
+  conformance/seed_planner_conformance.cpp
+  conformance/bvp_solver_conformance.cpp
   core/path_checker_test.cpp
   core/path_utils_test.cpp
   core/planar_geometry_test.cpp

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "planar_chain_model.h"
+#include "support/finite_difference.h"
 #include "support/independent_check.h"
 #include "varplan/pipeline/planner.h"
 #include "varplan/pipeline/variational.h"
@@ -23,8 +24,7 @@ TEST(SmoothPenalty, IsContinuousWithAContinuousSlopeAndGrowsWithDepth) {
   const double w = 3.0, m = 0.5;
   for (double d : {-2.0, -0.3, 0.0, 0.2, 0.49, 0.5, 0.7}) {
     const PotentialValue p = smoothPenalty(d, w, m);
-    const double h = 1e-7;
-    const double fd = (smoothPenalty(d + h, w, m).value - smoothPenalty(d - h, w, m).value) / (2 * h);
+    const double fd = centralDerivative([&](double x) { return smoothPenalty(x, w, m).value; }, d, 1e-7);
     EXPECT_NEAR(p.first, fd, 1e-6) << "d = " << d;
   }
   // Both sides of the boundary and of the margin agree in value and slope.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "support/finite_difference.h"
 #include "support/planar_fixtures.h"
 #include "varplan/kit/solver/finite_difference_equations.h"
 #include "varplan/plugin/path_utils.h"
@@ -24,9 +25,9 @@ TEST(PaperPotential, DerivativesMatchFiniteDifferences) {
     const PotentialValue p = paperPotential(d, c1, c2, d0);
     EXPECT_NEAR(p.value, c1 * std::exp(-(d / d0) * (d / d0)), 1e-12 * c1);
     const double first =
-        (paperPotential(d + h, c1, c2, d0).value - paperPotential(d - h, c1, c2, d0).value) / (2 * h);
+        centralDerivative([&](double x) { return paperPotential(x, c1, c2, d0).value; }, d, h);
     const double second =
-        (paperPotential(d + h, c1, c2, d0).first - paperPotential(d - h, c1, c2, d0).first) / (2 * h);
+        centralDerivative([&](double x) { return paperPotential(x, c1, c2, d0).first; }, d, h);
     EXPECT_NEAR(p.first, first, 1e-6 * std::abs(first) + 1e-300);  // relative: O(h^2 P''') / P'
     EXPECT_NEAR(p.second, second, 1e-5 * std::abs(second) + 1e-300);
   }
@@ -132,94 +133,18 @@ TEST(VariationalResidual, JacobianMatchesFiniteDifferences) {
   ASSERT_GT(checker.pathDistance(problem.pathOf(Z)).lower_bound, 0.0);
   const Eigen::MatrixXd analytic = Eigen::MatrixXd(fdeJacobian(problem, layout, Z));
   const Eigen::VectorXd x = layout.pack(Z);
-  constexpr double h = 1e-6;
+  const Eigen::MatrixXd numeric = centralJacobian(
+      [&](const Eigen::VectorXd& y) -> Eigen::VectorXd { return fdeResidual(problem, layout.unpack(y, Z)); },
+      x, 1e-6);
   for (int j = 0; j < layout.unknowns(); ++j) {
-    Eigen::VectorXd plus = x, minus = x;
-    plus[j] += h;
-    minus[j] -= h;
-    const Eigen::VectorXd column =
-        (fdeResidual(problem, layout.unpack(plus, Z)) - fdeResidual(problem, layout.unpack(minus, Z))) /
-        (2 * h);
     // The Hessian of d inside is itself a central difference (step 1e-6): allow 1e-4 relative.
-    EXPECT_LT((column - analytic.col(j)).norm(), 1e-4 * std::max(1.0, column.norm())) << "unknown " << j;
+    EXPECT_LT((numeric.col(j) - analytic.col(j)).norm(), 1e-4 * std::max(1.0, numeric.col(j).norm()))
+        << "unknown " << j;
   }
   EXPECT_EQ(layout.unknowns(), 2 * 3 * (m - 1));  // 2N(M-1): every value but q at both ends
   EXPECT_EQ(layout.equations(), layout.unknowns());
   EXPECT_EQ(layout.lowerBandwidth(), 3 * 3 - 1);  // 3N - 1: the band the KINSOL plugin uses
 }
-
-/** q'' = -q, q(0) = 0, q(1) = sin 1: the solution is q = sin u, Y = cos u. */
-class HarmonicBvp final : public BoundaryValueProblem {
- public:
-  /** \param refuse_slope_above iterates whose slope Y(0) exceeds it are refused. */
-  explicit HarmonicBvp(int points, double refuse_slope_above = 1e9)
-      : mesh_(uniformParameters(static_cast<std::size_t>(points))), refuse_above_(refuse_slope_above) {}
-  int stateSize() const override { return 2; }
-  const Eigen::VectorXd& mesh() const override { return mesh_; }
-  Eigen::VectorXd rhs(const Eigen::VectorXd& z) const override { return Eigen::Vector2d(z[1], -z[0]); }
-  Eigen::MatrixXd rhsJacobian(const Eigen::VectorXd&) const override {
-    return (Eigen::Matrix2d() << 0, 1, -1, 0).finished();
-  }
-  std::vector<int> fixedAtStart() const override { return {0}; }
-  std::vector<int> fixedAtEnd() const override { return {0}; }
-  bool admissible(const Eigen::MatrixXd& Z) const override { return Z(1, 0) <= refuse_above_; }
-  Eigen::MatrixXd initial() const {
-    Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(2, mesh_.size());
-    for (Eigen::Index k = 0; k < mesh_.size(); ++k) Z(0, k) = std::sin(1.0) * mesh_[k];  // the chord
-    return Z;
-  }
-
- private:
-  Eigen::VectorXd mesh_;
-  double refuse_above_;
-};
-
-class EverySolver : public ::testing::TestWithParam<std::string> {
- protected:
-  static const PluginRegistry& registry() { return installedPlugins(); }
-  BvpResult solve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
-                  double time_limit = 0.0) {
-    auto solver = registry().createBvpSolver(GetParam());
-    ParameterSet parameters(registry().info(PluginKind::BvpSolver, GetParam(), "test").parameters);
-    parameters.set("time_limit", time_limit, "test");
-    BvpOptions options;
-    options.max_iterations = 50;
-    options.tolerance = 1e-10;
-    return solver->solve(problem, initial, options, parameters);  // the public entry: owns time_limit
-  }
-};
-
-TEST_P(EverySolver, SolvesAProblemWithAKnownSolution) {
-  const HarmonicBvp problem(41);
-  const BvpResult result = solve(problem, problem.initial());
-  EXPECT_EQ(result.stopped_by, BvpStop::Converged) << result.message;
-  for (Eigen::Index k = 0; k < problem.mesh().size(); ++k) {
-    const double u = problem.mesh()[k];
-    // The midpoint rule is second order: with h = 1/40 the error is about h^2/12 ~ 5e-5.
-    EXPECT_NEAR(result.Z(0, k), std::sin(u), 2e-4);
-    EXPECT_NEAR(result.Z(1, k), std::cos(u), 2e-4);
-  }
-  EXPECT_EQ(result.Z(0, 0), 0.0);  // boundary values are never corrected
-  EXPECT_EQ(result.Z(0, 40), std::sin(1.0));
-}
-
-TEST_P(EverySolver, NeverReturnsARefusedIterate) {
-  // Refuse any iterate whose slope at u = 0 exceeds 0.9: the solution (cos 0 = 1) is out of reach.
-  const HarmonicBvp problem(21, 0.9);
-  const BvpResult result = solve(problem, problem.initial());
-  EXPECT_TRUE(problem.admissible(result.Z));
-  EXPECT_GT(result.refused_steps, 0);
-  EXPECT_NE(result.stopped_by, BvpStop::Converged);
-}
-
-TEST_P(EverySolver, StopsAtItsTimeLimit) {
-  const HarmonicBvp problem(41);
-  const BvpResult result = solve(problem, problem.initial(), 1e-9);  // already past when checked
-  EXPECT_EQ(result.stopped_by, BvpStop::TimeLimit);
-  EXPECT_EQ(result.iterations, 0);
-}
-
-INSTANTIATE_TEST_SUITE_P(Plugins, EverySolver, ::testing::Values("kinsol", "newton"));
 
 }  // namespace
 }  // namespace varplan::test

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <random>
 
+#include "support/finite_difference.h"
 #include "support/planar_fixtures.h"
 #include "varplan/plugin/errors.h"
 
@@ -56,14 +57,11 @@ TEST(PlanarChain, PointJacobianMatchesFiniteDifferences) {
     const Eigen::Vector3d local(0.7, 0.3, 0.0);  // a point fixed in the link frame
     const Eigen::Vector3d point = chain->linkPoses(q)[link] * local;
     const Eigen::Matrix3Xd jacobian = chain->pointJacobian(q, link, point);
+    const Eigen::MatrixXd numeric = centralJacobian(
+        [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return chain->linkPoses(x)[link] * local; }, q,
+        1e-7);
     for (int j = 0; j < 4; ++j) {
-      constexpr double h = 1e-7;
-      Eigen::Vector4d qp = q, qm = q;
-      qp[j] += h;
-      qm[j] -= h;
-      const Eigen::Vector3d numeric =
-          (chain->linkPoses(qp)[link] * local - chain->linkPoses(qm)[link] * local) / (2 * h);
-      EXPECT_NEAR((numeric - jacobian.col(j)).norm(), 0.0, 1e-7);  // O(h^2) plus rounding O(1e-16/h)
+      EXPECT_NEAR((numeric.col(j) - jacobian.col(j)).norm(), 0.0, 1e-7);  // O(h^2) plus rounding O(1e-16/h)
     }
   }
 }

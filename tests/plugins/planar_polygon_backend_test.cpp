@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "support/finite_difference.h"
 #include "support/planar_fixtures.h"
 
 namespace varplan::test {
@@ -110,21 +111,20 @@ TEST(PlanarPolygonBackend, GradientMatchesFiniteDifferences) {
     Eigen::VectorXd q(6);
     for (int j = 0; j < 6; ++j) q[j] = angle(rng);
     const DistanceResult d = backend.distance(q, true);
-    bool smooth = true;
-    Eigen::VectorXd numeric(6);
+    const auto same = [&d](const DistanceResult& e) {
+      return e.body_a.index == d.body_a.index && e.body_b.index == d.body_b.index &&
+             e.body_b.kind == d.body_b.kind && (e.distance > 0) == (d.distance > 0);
+    };
+    bool smooth = true;  // the closest pair holds across the stencil
     for (int j = 0; j < 6 && smooth; ++j) {
       Eigen::VectorXd qp = q, qm = q;
       qp[j] += kStep;
       qm[j] -= kStep;
-      const DistanceResult dp = backend.distance(qp), dm = backend.distance(qm);
-      const auto same = [&d](const DistanceResult& e) {
-        return e.body_a.index == d.body_a.index && e.body_b.index == d.body_b.index &&
-               e.body_b.kind == d.body_b.kind && (e.distance > 0) == (d.distance > 0);
-      };
-      smooth = same(dp) && same(dm);
-      numeric[j] = (dp.distance - dm.distance) / (2 * kStep);
+      smooth = same(backend.distance(qp)) && same(backend.distance(qm));
     }
     if (!smooth) continue;
+    const Eigen::VectorXd numeric = centralGradient(
+        [&backend](const Eigen::VectorXd& x) { return backend.distance(x).distance; }, q, kStep);
     ++checked;
     // Tolerance: central differences err by O(h^2 d''') plus rounding O(eps/h) ~ 1e-10 here;
     // 1e-5 relative leaves room for kinks of vertex-edge switches inside the stencil.

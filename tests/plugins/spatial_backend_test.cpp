@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "support/finite_difference.h"
 #include "support/spatial_fixtures.h"
 #include "varplan/kit/spatial/planar_extrusion.h"
 #include "varplan/pipeline/problem.h"
@@ -94,10 +95,8 @@ TEST_P(Conformance, HandComputedDistancesOfPrimitivesAndMeshes) {
       EXPECT_NEAR(r.distance, c.distance(q), 1e-6) << "q = " << q;
       EXPECT_NEAR((r.point_a - r.point_b).norm(), r.distance, 1e-6) << "q = " << q;
       // Gradient against central differences of the distance.
-      const double h = 1e-6;
-      const double fd = (backend->distance(Eigen::VectorXd::Constant(1, q + h)).distance -
-                         backend->distance(Eigen::VectorXd::Constant(1, q - h)).distance) /
-                        (2 * h);
+      const double fd = centralDerivative(
+          [&](double x) { return backend->distance(Eigen::VectorXd::Constant(1, x)).distance; }, q, 1e-6);
       EXPECT_NEAR(r.gradient[0], fd, 1e-4) << "q = " << q;
     }
   }

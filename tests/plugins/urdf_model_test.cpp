@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "support/finite_difference.h"
 #include "urdf_model.h"
 #include "varplan/kit/spatial/bounding_box.h"
 #include "varplan/plugin/errors.h"
@@ -81,13 +82,14 @@ TEST(UrdfModel, PointJacobianMatchesFiniteDifferences) {
     Eigen::Vector3d q(u(rng), u(rng), 0.02);
     const Eigen::Vector3d p = robot->linkPoses(q)[std::size_t(finger)] * local;
     const Eigen::Matrix3Xd J = robot->pointJacobian(q, finger, p);
+    const Eigen::MatrixXd fd = centralJacobian(
+        [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+          return robot->linkPoses(x)[std::size_t(finger)] * local;
+        },
+        q, 1e-7);
     for (int j = 0; j < 3; ++j) {
-      Eigen::Vector3d dq = Eigen::Vector3d::Zero();
-      dq[j] = 1e-7;
-      const Eigen::Vector3d fd = (robot->linkPoses(q + dq)[std::size_t(finger)] * local -
-                                  robot->linkPoses(q - dq)[std::size_t(finger)] * local) /
-                                 2e-7;
-      EXPECT_TRUE(J.col(j).isApprox(fd, 1e-6)) << J.col(j).transpose() << " vs " << fd.transpose();
+      EXPECT_TRUE(J.col(j).isApprox(fd.col(j), 1e-6))
+          << J.col(j).transpose() << " vs " << fd.col(j).transpose();
     }
   }
 }
