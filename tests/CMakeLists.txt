@@ -148,6 +148,9 @@ add_test(NAME cli.multi_start_json COMMAND sh -c "$<TARGET_FILE:varplan> plan ${
 # A small benchmark so that it never rots: one problem, one seed, the default pipelines
 # (the paper's, OMPL alone and OMPL-seeded, the straight line with the smooth penalty).
 add_test(NAME cli.bench_smoke COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --rows ${CMAKE_CURRENT_BINARY_DIR}/bench_rows.jsonl | grep -c '| six_link_five_obstacles | .* | 1/1 |' | grep -qx 4")
+# The audit backend differs from the planning one, and the formatters over bench rows run.
+add_test(NAME cli.bench_audit_backend COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --pipelines sbl --backend planar_polygon --audit-backend fcl --rows ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl > /dev/null && grep '\"audit_backend\":\"fcl\"' ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl | grep -q '\"status\":\"success\"'")
+add_test(NAME tools.seed_benchmark_formatter COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/seed-benchmark.py --varplan $<TARGET_FILE:varplan> --seeds 2 ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml | grep -q '| six_link_five_obstacles | 6 | 2/2 |'")
 add_test(NAME bad_input.bench.unknown_pipeline COMMAND ${expect} 2 "--pipelines rrt: unknown pipeline"
   $<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --pipelines rrt)
 add_test(NAME bad_input.ompl.unknown_planner COMMAND ${expect} 2 "--set seed_planner.ompl.planner=RRTx: seed_planner.ompl.planner: must be one of: BITstar, BKPIECE1, BiEST"

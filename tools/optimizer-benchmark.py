@@ -1,60 +1,47 @@
 #!/usr/bin/env python3
-"""Runs problems through SBL and the variational optimiser for every combination of
-solver and formulation, over several SBL seeds (the same seeds for every combination),
-through the varplan CLI, and prints a Markdown table: median (min-max) of the length
-ratio optimised/seed, the optimised least distance, iterations and optimiser time.
+"""SBL and the variational optimiser for every solver x formulation, over the same SBL seeds
+(`varplan bench`, one custom pipeline each): median (min-max) of the length ratio
+optimised/seed, the optimised least distance, iterations, optimiser time, converged runs.
 
-  tools/optimizer-benchmark.py --varplan build/release/bin/varplan --seeds 5 problems/planar/*.yaml
+  tools/optimizer-benchmark.py --seeds 5 problems/planar/*.yaml
+  tools/optimizer-benchmark.py --from-rows rows.jsonl
 """
-import argparse, json, statistics, subprocess, sys
+import argparse
+import sys
 
-
-def run(varplan, problem, seed, solver, formulation, extra):
-    cmd = [varplan, "plan", problem, "--quiet", "--set", f"seed_planner.rng_seed={seed}",
-           "--set", f"plugins.solver={solver}", "--set", f"variational.formulation={formulation}"]
-    for s in extra:
-        cmd += ["--set", s]
-    out = subprocess.run(cmd, capture_output=True, text=True)
-    return json.loads(out.stdout)
-
-
-def fmt(values, digits):
-    if not values:
-        return "-"
-    return f"{statistics.median(values):.{digits}f} ({min(values):.{digits}f}-{max(values):.{digits}f})"
+from benchrows import DEFAULT_VARPLAN, read_rows, run_bench, select, spread, successes
 
 
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("--varplan", required=True)
+    p.add_argument("--varplan", default=DEFAULT_VARPLAN)
     p.add_argument("--seeds", type=int, default=5)
     p.add_argument("--solvers", default="kinsol,newton")
     p.add_argument("--formulations", default="paper,penalty")
     p.add_argument("--set", action="append", default=[])
-    p.add_argument("problems", nargs="+")
+    p.add_argument("--rows", help="keep the bench rows here")
+    p.add_argument("--from-rows", help="format these rows instead of running")
+    p.add_argument("problems", nargs="*")
     args = p.parse_args()
+    combos = [(s, f) for s in args.solvers.split(",") for f in args.formulations.split(",")]
+    if args.from_rows:
+        rows = read_rows(args.from_rows)
+    else:
+        custom = [(f"{s}/{f}", ["plugins.seed=sbl", f"plugins.solver={s}", f"variational.formulation={f}", *args.set])
+                  for s, f in combos]
+        rows = run_bench(args.varplan, args.problems, custom=custom, seeds=args.seeds, rows_out=args.rows)
     print(f"{args.seeds} SBL seeds per problem (rng_seed 1..{args.seeds}), extra settings {args.set or 'none'}\n")
     print("| problem | DOF | solver | formulation | success | length ratio | least distance | iterations | optimiser s | converged |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    for problem in args.problems:
-        name = problem.rsplit("/", 1)[-1].removesuffix(".yaml")
-        for solver in args.solvers.split(","):
-            for formulation in args.formulations.split(","):
-                ratios, clearances, iterations, times, ok, converged, dof = [], [], [], [], 0, 0, "?"
-                for seed in range(1, args.seeds + 1):
-                    r = run(args.varplan, problem, seed, solver, formulation, args.set)
-                    dof = r.get("dof", dof)
-                    if r["status"] != "success" or not r.get("optimized"):
-                        continue
-                    ok += 1
-                    o, s = r["optimized"], r["seed"]
-                    ratios.append(o["path_length"] / s["path_length"])
-                    clearances.append(o["min_distance"])
-                    iterations.append(o["iterations"])
-                    times.append(o["time_s"])
-                    converged += o["converged"]
-                print(f"| {name} | {dof} | {solver} | {formulation} | {ok}/{args.seeds} | {fmt(ratios, 3)} | "
-                      f"{fmt(clearances, 3)} | {fmt(iterations, 0)} | {fmt(times, 2)} | {converged}/{ok} |")
+    for name in dict.fromkeys(r["problem"] for r in rows):
+        for solver, formulation in combos:
+            mine = select(rows, problem=name, pipeline=f"{solver}/{formulation}")
+            ok = [r for r in mine if r["status"] == "success" and r.get("optimized_length") is not None]
+            dof = next((r["dof"] for r in mine if r.get("dof") is not None), "?")
+            ratios = [r["optimized_length"] / r["seed_length"] for r in ok]
+            print(f"| {name} | {dof} | {solver} | {formulation} | {successes(mine)} | {spread(ratios, 3)} "
+                  f"| {spread([r['optimized_least_distance'] for r in ok], 3)} | {spread([r['iterations'] for r in ok], 0)} "
+                  f"| {spread([r['optimiser_s'] for r in ok], 2)} | {sum(bool(r['converged']) for r in ok)}/{len(ok)} |")
     return 0
 
 

@@ -1,49 +1,39 @@
 #!/usr/bin/env python3
-"""Runs a seed planner over problems and RNG seeds through the varplan CLI and prints,
-per problem, the success rate and the medians (with min-max) of seed time, milestones
-and raw path length. Every run is certified by varplan itself (status success).
+"""A seed planner alone over problems and RNG seeds (`varplan bench`, solver none): per
+problem the success rate and the medians (min-max) of seed time, milestones and raw path
+length. Every path is audited by bench.
 
-  tools/seed-benchmark.py --varplan build/release/bin/varplan --seeds 20 problems/planar/*.yaml
+  tools/seed-benchmark.py --seeds 20 problems/planar/*.yaml [--set plugins.seed=ompl ...]
+  tools/seed-benchmark.py --from-rows rows.jsonl
 """
-import argparse, json, statistics, subprocess, sys
+import argparse
+import sys
+
+from benchrows import DEFAULT_VARPLAN, read_rows, run_bench, select, spread, stem, successes, values
 
 
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("--varplan", required=True)
+    p.add_argument("--varplan", default=DEFAULT_VARPLAN)
     p.add_argument("--seeds", type=int, default=20)
-    p.add_argument("--set", action="append", default=[], help="extra --set for every run")
-    p.add_argument("problems", nargs="+")
+    p.add_argument("--set", action="append", default=[], help="extra key=value for every run")
+    p.add_argument("--rows", help="keep the bench rows here")
+    p.add_argument("--from-rows", help="format these rows instead of running")
+    p.add_argument("problems", nargs="*")
     args = p.parse_args()
+    if args.from_rows:
+        rows = read_rows(args.from_rows)
+    else:
+        rows = run_bench(args.varplan, args.problems, custom=[("seed", ["plugins.solver=none", *args.set])],
+                         seeds=args.seeds, rows_out=args.rows)
     print(f"seed planner benchmark: {args.seeds} seeds per problem, extra settings {args.set or 'none'}\n")
     print("| problem | DOF | success | time s (median, min-max) | milestones (median, min-max) | path length (median, min-max) |")
     print("|---|---|---|---|---|---|")
-    for problem in args.problems:
-        times, milestones, lengths, dof, ok = [], [], [], "?", 0
-        for seed in range(1, args.seeds + 1):
-            cmd = [args.varplan, "plan", problem, "--quiet", "--set", f"seed_planner.rng_seed={seed}",
-                   "--set", "plugins.solver=none"]
-            for s in args.set:
-                cmd += ["--set", s]
-            out = subprocess.run(cmd, capture_output=True, text=True)
-            result = json.loads(out.stdout)
-            dof = result.get("dof", dof)
-            seed_summary = result.get("seed") or {}
-            if "time_s" in seed_summary:
-                times.append(seed_summary["time_s"])
-            if "milestones" in seed_summary:
-                milestones.append(seed_summary["milestones"])
-            if result["status"] == "success":
-                ok += 1
-                lengths.append(seed_summary["path_length"])
-
-        def fmt(values, digits):
-            if not values:
-                return "-"
-            return f"{statistics.median(values):.{digits}f} ({min(values):.{digits}f}-{max(values):.{digits}f})"
-
-        name = problem.rsplit("/", 1)[-1].removesuffix(".yaml")
-        print(f"| {name} | {dof} | {ok}/{args.seeds} | {fmt(times, 3)} | {fmt(milestones, 0)} | {fmt(lengths, 1)} |")
+    for name in dict.fromkeys(r["problem"] for r in rows):
+        mine = select(rows, problem=name)
+        dof = next((r["dof"] for r in mine if r.get("dof") is not None), "?")
+        print(f"| {name} | {dof} | {successes(mine)} | {spread(values(mine, 'seed_s', False), 3)} "
+              f"| {spread(values(mine, 'seed_milestones', False), 0)} | {spread(values(mine, 'seed_length'), 1)} |")
     return 0
 
 

@@ -22,7 +22,8 @@ struct BenchArguments {
       "sbl+variational,ompl:RRTConnect+simplifyMax,ompl:RRTConnect+variational,straight+smooth";
   std::vector<std::string> custom;  ///< NAME=key=value;key=value
   int seeds = 5;
-  std::string backend;      ///< one collision backend for every run and the audit; empty: each problem's
+  std::string backend;        ///< one collision backend for every run and the audit; empty: each problem's
+  std::string audit_backend;  ///< the backend that audits every path; empty: the runs' own
   double time_limit = 0.0;  ///< seed_planner.time_limit for every run; 0: the problems'
   std::vector<std::string> sets;
   std::string rows;
@@ -66,7 +67,9 @@ int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
     std::vector<std::string> names;
     for (const std::string& file : args.problems) {
       const std::vector<std::string> shared = sharedSets(args);
-      const Problem audit_problem = loadProblem(file, shared);
+      std::vector<std::string> audit_sets = shared;
+      if (!args.audit_backend.empty()) audit_sets.push_back("plugins.collision=" + args.audit_backend);
+      const Problem audit_problem = loadProblem(file, audit_sets);
       const Auditor auditor{audit_problem, buildScene(audit_problem, registry)};
       names.push_back(fs::path(file).stem().string());
       for (const Pipeline& pipeline : pipelines) {
@@ -103,6 +106,8 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--pipeline", args->custom, "a custom pipeline NAME=key=value;key=value (repeatable)");
   cmd->add_option("--seeds", args->seeds, "RNG seeds 1..N per problem and pipeline (default 5)");
   cmd->add_option("--backend", args->backend, "one collision backend for every run and the audit");
+  cmd->add_option("--audit-backend", args->audit_backend,
+                  "audit every path with this backend instead of the runs' (a path it refuses counts as 'collides')");
   cmd->add_option("--time-limit", args->time_limit, "seed_planner.time_limit (s) for every run");
   cmd->add_option("--set", args->sets, "override a problem key in every run")->take_all();
   cmd->add_option("--rows", args->rows, "write one JSON line per run here");

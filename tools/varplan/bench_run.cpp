@@ -71,11 +71,20 @@ void addStages(const nlohmann::json& result, nlohmann::json& row) {
   row["seed_s"] = field(seed, "time_s").is_number() ? field(seed, "time_s") : nlohmann::json(0.0);
   row["optimiser_s"] =
       field(optimized, "time_s").is_number() ? field(optimized, "time_s") : nlohmann::json(0.0);
+  row["optimized_length"] = field(optimized, "path_length");
+  row["optimized_least_distance"] = field(optimized, "min_distance");
+  row["converged"] = field(optimized, "converged");
   row["iterations"] = field(optimized, "iterations");
   row["rounds"] = field(optimized, "rounds");
   row["stopped_by"] = field(optimized, "stopped_by");
   row["returned_seed"] = field(optimized, "returned_seed");
   row["message"] = field(result, "message");
+  const nlohmann::json multi = field(result, "multi_start");
+  if (multi.is_object()) {
+    row["multi_start_topologies"] = field(multi, "topologies");
+    row["multi_start_wall_s"] = field(multi, "wall_s");
+    row["multi_start_threads"] = field(multi, "threads");
+  }
 }
 
 }  // namespace
@@ -95,6 +104,7 @@ nlohmann::json runInChild(const BenchRun& run, const fs::path& self, const fs::p
       {"exit", child.code},     {"wall_s", wall},   {"max_rss_mb", child.max_rss_mb}};
   const std::string plan_status = result.value("status", std::string("exit ") + std::to_string(child.code));
   row["plan_status"] = plan_status;
+  row["audit_backend"] = auditor.scene.collision_plugin;
   std::string status = plan_status;
   if (plan_status == "success") {
     const Path path = readResultPath(json.string(), "bench");
