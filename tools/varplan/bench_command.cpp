@@ -24,7 +24,7 @@ struct BenchArguments {
   int seeds = 5;
   std::string backend;        ///< one collision backend for every run and the audit; empty: each problem's
   std::string audit_backend;  ///< the backend that audits every path; empty: the runs' own
-  double time_limit = 0.0;  ///< seed_planner.time_limit for every run; 0: the problems'
+  double time_limit = 0.0;    ///< seed_planner.time_limit for every run; 0: the problems'
   std::vector<std::string> sets;
   std::string rows;
   std::string summary;
@@ -106,8 +106,9 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--pipeline", args->custom, "a custom pipeline NAME=key=value;key=value (repeatable)");
   cmd->add_option("--seeds", args->seeds, "RNG seeds 1..N per problem and pipeline (default 5)");
   cmd->add_option("--backend", args->backend, "one collision backend for every run and the audit");
-  cmd->add_option("--audit-backend", args->audit_backend,
-                  "audit every path with this backend instead of the runs' (a path it refuses counts as 'collides')");
+  cmd->add_option(
+      "--audit-backend", args->audit_backend,
+      "audit every path with this backend instead of the runs' (a path it refuses counts as 'collides')");
   cmd->add_option("--time-limit", args->time_limit, "seed_planner.time_limit (s) for every run");
   cmd->add_option("--set", args->sets, "override a problem key in every run")->take_all();
   cmd->add_option("--rows", args->rows, "write one JSON line per run here");
