@@ -41,7 +41,7 @@ def main():
             ratios = [r["optimized_length"] / r["seed_length"] for r in ok]
             print(f"| {name} | {dof} | {solver} | {formulation} | {successes(mine)} | {spread(ratios, 3)} "
                   f"| {spread([r['optimized_least_distance'] for r in ok], 3)} | {spread([r['iterations'] for r in ok], 0)} "
-                  f"| {spread([r['optimiser_s'] for r in ok], 2)} | {sum(bool(r['converged']) for r in ok)}/{len(ok)} |")
+                  f"| {spread([r['optimizer_s'] for r in ok], 2)} | {sum(bool(r['converged']) for r in ok)}/{len(ok)} |")
     return 0
 
 

@@ -72,7 +72,7 @@ def scaling_plots(benchmark_json, out):
         runs = [b for b in json.load(f)["benchmarks"] if b.get("run_type") == "iteration"]
     for axis, index, filename in (("dof", 0, "scaling_dof.png"), ("mesh", 1, "scaling_mesh.png")):
         fig, ax = plt.subplots(figsize=(5.5, 4))
-        for kind in ("OneIteration", "FullOptimisation"):
+        for kind in ("OneIteration", "FullOptimization"):
             for solver in ("kinsol", "newton"):
                 prefix = f"{kind}/{solver}/{axis}/"
                 chosen = [b for b in runs if b["name"].startswith(prefix)]
@@ -109,8 +109,8 @@ def scaling_rows(files, out):
     for ax, (key, sizes) in zip(axes[0], sorted(groups.items())):
         xs = sorted(sizes)
         med = lambda values: sorted(values)[len(values) // 2]
-        per_iteration = [med([r["optimiser_s"] / r["iterations"] * 1000 for r in sizes[x]]) for x in xs]
-        total = [med([r["optimiser_s"] * 1000 for r in sizes[x]]) for x in xs]
+        per_iteration = [med([r["optimizer_s"] / r["iterations"] * 1000 for r in sizes[x]]) for x in xs]
+        total = [med([r["optimizer_s"] * 1000 for r in sizes[x]]) for x in xs]
         memory = [med([r["max_rss_mb"] for r in sizes[x]]) for x in xs]
         print(f"{key}:")
         for x, a, b, m in zip(xs, per_iteration, total, memory):

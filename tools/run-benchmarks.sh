@@ -43,7 +43,7 @@ for m in 25 50 100 200 400 800; do mesh+=(--pipeline "mesh$m=plugins.seed=sbl;va
 $varplan bench problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --pipelines "" "${mesh[@]}" \
   --rows "$out/scaling_mesh_rows.jsonl" > /dev/null
 
-build/release/bin/relaxation_benchmark --benchmark_filter='OneIteration/kinsol|FullOptimisation/kinsol' \
+build/release/bin/relaxation_benchmark --benchmark_filter='OneIteration/kinsol|FullOptimization/kinsol' \
   --benchmark_out="$out/relaxation.json" --benchmark_out_format=json > "$out/relaxation.txt"
 
 /usr/bin/python3 tools/plot-bench.py --rows "$out/planar_rows.jsonl" --scaling "$out/relaxation.json" \

@@ -66,7 +66,7 @@ def main():
             checked = "free" if r["status"] == "success" else ("NOT FREE" if r["status"] == "collides" else "-")
             print(f"| {r['problem']} | {backend} | {r['plan_status']} | {checked} | {fmt(r.get('seed_length'), 2)} "
                   f"| {fmt(r.get('path_length'), 2)} | {fmt(r.get('least_distance'), 4)} | {fmt(r.get('seed_s'), 2)} "
-                  f"| {fmt(r.get('optimiser_s'), 2)} | {r['wall_s']:.1f} |")
+                  f"| {fmt(r.get('optimizer_s'), 2)} | {r['wall_s']:.1f} |")
     print("\n| backend | success | re-checked free by the other | median seed length | median length | median least distance | median seed s | median optimiser s | median wall s |")
     print("|---|---|---|---|---|---|---|---|---|")
     for backend in backends:
@@ -76,7 +76,7 @@ def main():
         pick = lambda key: [r[key] for r in ok if r.get(key) is not None]
         print(f"| {backend} | {len(ok)}/{len(mine)} | {len(free)}/{len(ok)} | {median(pick('seed_length'), 2)} "
               f"| {median(pick('path_length'), 2)} | {median(pick('least_distance'), 4)} | {median(pick('seed_s'), 2)} "
-              f"| {median(pick('optimiser_s'), 2)} | {median(pick('wall_s'), 1)} |")
+              f"| {median(pick('optimizer_s'), 2)} | {median(pick('wall_s'), 1)} |")
 
 
 if __name__ == "__main__":

@@ -75,10 +75,10 @@ void BM_OneIterationKinsol(benchmark::State& state) {
 void BM_OneIterationNewton(benchmark::State& state) {
   relaxation(state, "newton", 1);
 }
-void BM_FullOptimisationKinsol(benchmark::State& state) {
+void BM_FullOptimizationKinsol(benchmark::State& state) {
   relaxation(state, "kinsol", 100);
 }
-void BM_FullOptimisationNewton(benchmark::State& state) {
+void BM_FullOptimizationNewton(benchmark::State& state) {
   relaxation(state, "newton", 100);
 }
 
@@ -95,9 +95,9 @@ BENCHMARK(BM_OneIterationKinsol)->Apply(versusDof)->Name("OneIteration/kinsol/do
 BENCHMARK(BM_OneIterationNewton)->Apply(versusDof)->Name("OneIteration/newton/dof");
 BENCHMARK(BM_OneIterationKinsol)->Apply(versusMesh)->Name("OneIteration/kinsol/mesh");
 BENCHMARK(BM_OneIterationNewton)->Apply(versusMesh)->Name("OneIteration/newton/mesh");
-BENCHMARK(BM_FullOptimisationKinsol)->Apply(versusDof)->Name("FullOptimisation/kinsol/dof");
-BENCHMARK(BM_FullOptimisationNewton)->Apply(versusDof)->Name("FullOptimisation/newton/dof");
-BENCHMARK(BM_FullOptimisationKinsol)->Apply(versusMesh)->Name("FullOptimisation/kinsol/mesh");
+BENCHMARK(BM_FullOptimizationKinsol)->Apply(versusDof)->Name("FullOptimization/kinsol/dof");
+BENCHMARK(BM_FullOptimizationNewton)->Apply(versusDof)->Name("FullOptimization/newton/dof");
+BENCHMARK(BM_FullOptimizationKinsol)->Apply(versusMesh)->Name("FullOptimization/kinsol/mesh");
 
 }  // namespace
 }  // namespace varplan::test

@@ -69,7 +69,7 @@ void addStages(const nlohmann::json& result, nlohmann::json& row) {
   row["seed_least_distance"] = field(seed, "min_distance");
   row["seed_points"] = field(seed, "points");
   row["seed_s"] = field(seed, "time_s").is_number() ? field(seed, "time_s") : nlohmann::json(0.0);
-  row["optimiser_s"] =
+  row["optimizer_s"] =
       field(optimized, "time_s").is_number() ? field(optimized, "time_s") : nlohmann::json(0.0);
   row["optimized_length"] = field(optimized, "path_length");
   row["optimized_least_distance"] = field(optimized, "min_distance");

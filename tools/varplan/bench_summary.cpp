@@ -30,7 +30,7 @@ double number(const nlohmann::json& row, const char* key) {
 
 struct Cell {
   int runs = 0, successes = 0;
-  std::vector<double> length, clearance, seed_s, optimiser_s, wall_s;
+  std::vector<double> length, clearance, seed_s, optimizer_s, wall_s;
 };
 
 }  // namespace
@@ -47,7 +47,7 @@ std::string benchSummary(const std::vector<nlohmann::json>& rows, const std::vec
     cell.length.push_back(number(row, "path_length"));
     cell.clearance.push_back(number(row, "least_distance"));
     cell.seed_s.push_back(number(row, "seed_s"));
-    cell.optimiser_s.push_back(number(row, "optimiser_s"));
+    cell.optimizer_s.push_back(number(row, "optimizer_s"));
   }
   std::ostringstream summary;
   summary
@@ -58,7 +58,7 @@ std::string benchSummary(const std::vector<nlohmann::json>& rows, const std::vec
       const Cell& c = cells[{name, pipeline.first}];
       summary << "| " << name << " | " << pipeline.first << " | " << c.successes << "/" << c.runs << " | "
               << spread(c.length, 2) << " | " << spread(c.clearance, 4) << " | " << spread(c.seed_s, 2)
-              << " | " << spread(c.optimiser_s, 2) << " | " << spread(c.wall_s, 2) << " |\n";
+              << " | " << spread(c.optimizer_s, 2) << " | " << spread(c.wall_s, 2) << " |\n";
     }
   }
   return summary.str();

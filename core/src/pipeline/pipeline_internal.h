@@ -24,7 +24,7 @@ void recordParameters(const Problem& problem, const std::string& prefix, const P
 void recordCommonParameters(const Problem& problem, const RobotModel& robot, PlanResult& result);
 
 /** The optimisation stages: they fill result.optimized, result.path, status and message. */
-void optimiseStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
+void optimizeStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
                    const Scene& scene, const Path& seed_path, const PlanOptions& options, PlanResult& result);
 void smoothStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
                  const Scene& scene, const Path& guess, const PlanOptions& options, PlanResult& result);

@@ -17,7 +17,7 @@ void progress(const PlanOptions& options, const std::string& message) {
   if (options.progress) options.progress(message);
 }
 
-bool optimises(const Problem& problem) {
+bool optimizes(const Problem& problem) {
   return problem.plugins.solver != "none";
 }
 
@@ -27,7 +27,7 @@ ResolvedPlugins resolveStage(const Problem& problem, const PluginRegistry& regis
   result.plugins = selectPlugins(problem, registry);
   ResolvedPlugins resolved = resolvePlugins(problem, registry);
   detail::recordParameters(problem, "seed_planner." + problem.plugins.seed, resolved.seed_parameters, result);
-  if (optimises(problem)) {
+  if (optimizes(problem)) {
     detail::recordParameters(problem, "bvp_solver." + problem.plugins.solver, resolved.solver_parameters,
                              result);
   }
@@ -63,7 +63,7 @@ bool seedStage(const Problem& problem, const PluginRegistry& registry, const Res
                              problem.rng_seed,
                              Termination(problem.time_limit, options.cancel)};
   request.accept_colliding_guess =
-      problem.variational.potential == PotentialKind::Smooth && optimises(problem);
+      problem.variational.potential == PotentialKind::Smooth && optimizes(problem);
   progress(options, "seed: running " + problem.plugins.seed);
   const auto start = std::chrono::steady_clock::now();
   SeedResult seed = planner->plan(request);
@@ -109,7 +109,7 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
   if (!seedStage(problem, registry, resolved, scene, options, result, seed)) return result;
   const bool within_limits = withinLimits(*scene.robot, seed);
   // The smooth penalty starts from any guess within the limits, colliding or not.
-  if (problem.variational.potential == PotentialKind::Smooth && optimises(problem) && within_limits) {
+  if (problem.variational.potential == PotentialKind::Smooth && optimizes(problem) && within_limits) {
     detail::smoothStage(problem, registry, resolved, scene, seed, options, result);
     return result;
   }
@@ -118,8 +118,8 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
     result.message = "seed planner " + problem.plugins.seed + " returned a path that is not certified free";
     return result;
   }
-  if (optimises(problem)) {
-    detail::optimiseStage(problem, registry, resolved, scene, seed, options, result);
+  if (optimizes(problem)) {
+    detail::optimizeStage(problem, registry, resolved, scene, seed, options, result);
   } else {
     returnSeed(options, result);
   }

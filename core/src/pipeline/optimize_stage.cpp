@@ -54,7 +54,7 @@ const char* whySeedReturned(bool moved, bool certified) {
 
 }  // namespace
 
-void optimiseStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
+void optimizeStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
                    const Scene& scene, const Path& seed_path, const PlanOptions& options,
                    PlanResult& result) {
   std::unique_ptr<BvpSolver> solver = registry.createBvpSolver(problem.plugins.solver);
