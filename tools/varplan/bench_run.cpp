@@ -59,31 +59,34 @@ nlohmann::json field(const nlohmann::json& object, const char* key) {
   return object.is_object() && object.contains(key) ? object[key] : nlohmann::json();
 }
 
-/** What the result says of each stage: the figures the formatters over rows need. */
+/** What the result says of each stage: the figures the formatters over rows need, as
+ *  {row key, result section ("" for the top level), key in that section}. */
 void addStages(const nlohmann::json& result, nlohmann::json& row) {
-  const nlohmann::json seed = field(result, "seed"), optimized = field(result, "optimized");
-  row["dof"] = field(result, "dof");
-  row["seed_status"] = field(result, "seed_status");
-  row["seed_milestones"] = field(seed, "milestones");
-  row["seed_length"] = field(seed, "path_length");
-  row["seed_least_distance"] = field(seed, "min_distance");
-  row["seed_points"] = field(seed, "points");
-  row["seed_s"] = field(seed, "time_s").is_number() ? field(seed, "time_s") : nlohmann::json(0.0);
-  row["optimizer_s"] =
-      field(optimized, "time_s").is_number() ? field(optimized, "time_s") : nlohmann::json(0.0);
-  row["optimized_length"] = field(optimized, "path_length");
-  row["optimized_least_distance"] = field(optimized, "min_distance");
-  row["converged"] = field(optimized, "converged");
-  row["iterations"] = field(optimized, "iterations");
-  row["rounds"] = field(optimized, "rounds");
-  row["stopped_by"] = field(optimized, "stopped_by");
-  row["returned_seed"] = field(optimized, "returned_seed");
-  row["message"] = field(result, "message");
-  const nlohmann::json multi = field(result, "multi_start");
-  if (multi.is_object()) {
-    row["multi_start_topologies"] = field(multi, "topologies");
-    row["multi_start_wall_s"] = field(multi, "wall_s");
-    row["multi_start_threads"] = field(multi, "threads");
+  static const char* const kFields[][3] = {
+      {"dof", "", "dof"},
+      {"seed_status", "", "seed_status"},
+      {"message", "", "message"},
+      {"seed_milestones", "seed", "milestones"},
+      {"seed_length", "seed", "path_length"},
+      {"seed_least_distance", "seed", "min_distance"},
+      {"seed_points", "seed", "points"},
+      {"optimized_length", "optimized", "path_length"},
+      {"optimized_least_distance", "optimized", "min_distance"},
+      {"converged", "optimized", "converged"},
+      {"iterations", "optimized", "iterations"},
+      {"rounds", "optimized", "rounds"},
+      {"stopped_by", "optimized", "stopped_by"},
+      {"returned_seed", "optimized", "returned_seed"},
+      {"multi_start_topologies", "multi_start", "topologies"},
+      {"multi_start_wall_s", "multi_start", "wall_s"},
+      {"multi_start_threads", "multi_start", "threads"},
+  };
+  for (const auto& [key, section, name] : kFields) {
+    row[key] = field(*section ? field(result, section) : result, name);
+  }
+  for (const auto& [key, section] : {std::pair{"seed_s", "seed"}, std::pair{"optimizer_s", "optimized"}}) {
+    const nlohmann::json seconds = field(field(result, section), "time_s");
+    row[key] = seconds.is_number() ? seconds : nlohmann::json(0.0);  // a stage that did not run took no time
   }
 }
 
