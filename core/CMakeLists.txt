@@ -26,6 +26,7 @@ add_library(varplan_core SHARED
   src/plugin/geometry.cpp
   src/plugin/parameters.cpp
   src/plugin/path_checker.cpp
+  src/plugin/path_shortener.cpp
   src/plugin/path_utils.cpp
   src/plugin/plugin_registry.cpp
   src/plugin/robot_model.cpp

@@ -8,11 +8,12 @@ add_subdirectory(ompl)
 add_subdirectory(planar_chain)
 add_subdirectory(planar_polygon)
 add_subdirectory(sbl)
+add_subdirectory(shortcut)
 add_subdirectory(straight_line)
 add_subdirectory(urdf)
 
 # Every in-tree plugin, for targets that need them all built.
 add_custom_target(varplan_plugins DEPENDS
   varplan_plugin_kinsol varplan_plugin_newton varplan_plugin_planar_chain varplan_plugin_planar_polygon
-  varplan_plugin_sbl varplan_plugin_straight_line varplan_plugin_urdf
+  varplan_plugin_sbl varplan_plugin_shortcut varplan_plugin_straight_line varplan_plugin_urdf
   varplan_plugin_fcl varplan_plugin_bullet varplan_plugin_ompl)

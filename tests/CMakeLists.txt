@@ -25,6 +25,7 @@ add_executable(varplan_tests
   conformance/collision_backend_conformance.cpp
   conformance/seed_planner_conformance.cpp
   conformance/bvp_solver_conformance.cpp
+  conformance/path_shortener_conformance.cpp
   core/path_checker_test.cpp
   core/path_utils_test.cpp
   core/planar_geometry_test.cpp
@@ -151,6 +152,8 @@ add_test(NAME cli.bench_smoke COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJ
 # The audit backend differs from the planning one, and the formatters over bench rows run.
 add_test(NAME cli.bench_audit_backend COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --pipelines sbl --backend planar_polygon --audit-backend fcl --rows ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl > /dev/null && grep '\"audit_backend\":\"fcl\"' ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl | grep -q '\"status\":\"success\"'")
 add_test(NAME tools.seed_benchmark_formatter COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/seed-benchmark.py --varplan $<TARGET_FILE:varplan> --seeds 2 ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml | grep -q '| six_link_five_obstacles | 6 | 2/2 |'")
+add_test(NAME bad_input.unknown_shortener COMMAND ${expect} 2 "--set plugins.shortener=shortcat: unknown shortener plugin 'shortcat'. available: shortcut"
+  $<TARGET_FILE:varplan> plan ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --quiet --set plugins.shortener=shortcat)
 add_test(NAME bad_input.bench.unknown_pipeline COMMAND ${expect} 2 "--pipelines rrt: unknown pipeline"
   $<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --pipelines rrt)
 add_test(NAME bad_input.ompl.unknown_planner COMMAND ${expect} 2 "--set seed_planner.ompl.planner=RRTx: seed_planner.ompl.planner: must be one of: BITstar, BKPIECE1, BiEST"

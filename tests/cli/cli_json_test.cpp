@@ -46,6 +46,28 @@ TEST(CliJson, PlanWritesTheContractFields) {
   EXPECT_EQ(json["parameters"]["variational.c1"], 1e30);
 }
 
+TEST(CliJson, TheShortenerStageIsReportedBetweenSeedAndPath) {
+  const std::string detour = VARPLAN_PROBLEMS_DIR "/planar/six_link_five_obstacles.yaml";
+  const auto plain =
+      nlohmann::json::parse(runCli({"plan", detour, "--quiet", "--set", "plugins.solver=none"}).out);
+  EXPECT_TRUE(plain["shortened"].is_null());     // plugins.shortener: none by default
+  EXPECT_EQ(plain["path"], plain["seed_path"]);  // no shortener, no solver: the seed untouched
+  const CliRun shortened =
+      runCli({"plan", detour, "--quiet", "--set", "plugins.solver=none", "--set",
+              "plugins.shortener=shortcut", "--set", "path_shortener.shortcut.max_failures=50"});
+  ASSERT_EQ(shortened.code, 0) << shortened.err;
+  const auto json = nlohmann::json::parse(shortened.out);
+  EXPECT_EQ(json["plugins"]["shortener"], "shortcut");
+  EXPECT_EQ(json["seed_path"], plain["seed_path"]);  // the seed stays the seed planner's raw output
+  const double seed = json["seed"]["path_length"], after = json["shortened"]["path_length"];
+  EXPECT_LT(after, seed);
+  EXPECT_GT(json["shortened"]["min_distance"].get<double>(), 0.0);
+  EXPECT_GE(json["shortened"]["time_s"].get<double>(), 0.0);
+  EXPECT_EQ(json["path"].front(), json["seed_path"].front());
+  EXPECT_EQ(json["path"].back(), json["seed_path"].back());
+  EXPECT_EQ(json["parameters"]["path_shortener.shortcut.max_failures"], 50);
+}
+
 TEST(CliJson, SameResultInRadians) {
   // The problem in radians gives the same path length in radians.
   const auto deg = nlohmann::json::parse(runCli({"plan", kExample, "--quiet"}).out);

@@ -70,6 +70,8 @@ void addStages(const nlohmann::json& result, nlohmann::json& row) {
       {"seed_length", "seed", "path_length"},
       {"seed_least_distance", "seed", "min_distance"},
       {"seed_points", "seed", "points"},
+      {"shortened_length", "shortened", "path_length"},
+      {"shortened_least_distance", "shortened", "min_distance"},
       {"optimized_length", "optimized", "path_length"},
       {"optimized_least_distance", "optimized", "min_distance"},
       {"converged", "optimized", "converged"},
@@ -84,7 +86,8 @@ void addStages(const nlohmann::json& result, nlohmann::json& row) {
   for (const auto& [key, section, name] : kFields) {
     row[key] = field(*section ? field(result, section) : result, name);
   }
-  for (const auto& [key, section] : {std::pair{"seed_s", "seed"}, std::pair{"optimizer_s", "optimized"}}) {
+  for (const auto& [key, section] : {std::pair{"seed_s", "seed"}, std::pair{"shortener_s", "shortened"},
+                                     std::pair{"optimizer_s", "optimized"}}) {
     const nlohmann::json seconds = field(field(result, section), "time_s");
     row[key] = seconds.is_number() ? seconds : nlohmann::json(0.0);  // a stage that did not run took no time
   }

@@ -39,7 +39,8 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
   out["plugins"] = {{"robot", result.plugins.robot},
                     {"collision", result.plugins.collision},
                     {"seed", result.plugins.seed},
-                    {"solver", result.plugins.solver}};
+                    {"solver", result.plugins.solver},
+                    {"shortener", result.plugins.shortener}};
   if (!result.message.empty()) out["message"] = result.message;
   out["seed_status"] = result.seed_status;
   if (result.seed) {
@@ -48,6 +49,11 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
   } else if (!result.seed_status.empty()) {
     out["seed"] = {{"milestones", result.seed_milestones},
                    {"time_s", result.seed_time_s}};  // no path: effort only
+  }
+  out["shortened"] = nullptr;  // plugins.shortener: none, or no certified seed to shorten
+  if (result.shortened) {
+    out["shortened"] = summaryJson(*result.shortened);
+    if (!result.shortener_message.empty()) out["shortened"]["message"] = result.shortener_message;
   }
   if (result.optimized.ran) {
     nlohmann::json optimized = summaryJson(result.optimized.path);

@@ -59,6 +59,8 @@ void optimizeStage(const Problem& problem, const PluginRegistry& registry, const
                    PlanResult& result) {
   std::unique_ptr<BvpSolver> solver = registry.createBvpSolver(problem.plugins.solver);
   report(options, "optimiser: relaxing with " + problem.plugins.solver);
+  // What the optimiser starts from: the seed, or its shortened form.
+  const PathSummary input = result.shortened ? *result.shortened : *result.seed;
   const auto start = std::chrono::steady_clock::now();
   const OptimizationOutcome outcome =
       optimizePath(*scene.checker, seed_path, variationalSettings(problem, *scene.robot), *solver,
@@ -72,9 +74,9 @@ void optimizeStage(const Problem& problem, const PluginRegistry& registry, const
   const bool moved = outcome.solver.iterations > 0;
   const bool certified = moved && scene.checker->pathFree(outcome.path);
   if (certified) optimized.path = summarise(problem, scene, outcome.path, seconds);
-  const bool improved = certified && isImprovement(optimized.path, *result.seed);
+  const bool improved = certified && isImprovement(optimized.path, input);
   if (!improved) {
-    optimized.path = *result.seed;  // the seed's own (certified) summary
+    optimized.path = input;  // the input's own (certified) summary
     optimized.path.time_s = seconds;
   }
   optimized.returned_seed = !improved;
@@ -83,7 +85,7 @@ void optimizeStage(const Problem& problem, const PluginRegistry& registry, const
   if (!outcome.solver.message.empty()) result.message = "optimiser: " + outcome.solver.message;
   if (!improved) {
     result.message += std::string(result.message.empty() ? "" : "; ") + whySeedReturned(moved, certified) +
-                      "; the seed is returned";
+                      (result.shortened ? "; the shortened seed is returned" : "; the seed is returned");
   }
   report(options, "optimiser: " + std::to_string(optimized.iterations) + " iterations, stopped by " +
                       optimized.stopped_by + ", length " + formatDouble(optimized.path.path_length));

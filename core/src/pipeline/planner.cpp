@@ -1,5 +1,6 @@
 // plan(): the pipeline as the stages it runs. Resolve the plugins, build the scene and check
-// the ends, seed, certify the seed, optimise (whose stage certifies its own path), report.
+// the ends, seed, certify the seed, shorten, optimise (whose stage certifies its own path),
+// report.
 #include "varplan/pipeline/planner.h"
 
 #include <algorithm>
@@ -30,6 +31,10 @@ ResolvedPlugins resolveStage(const Problem& problem, const PluginRegistry& regis
   if (optimizes(problem)) {
     detail::recordParameters(problem, "bvp_solver." + problem.plugins.solver, resolved.solver_parameters,
                              result);
+  }
+  if (problem.plugins.shortener != "none") {
+    detail::recordParameters(problem, "path_shortener." + problem.plugins.shortener,
+                             resolved.shortener_parameters, result);
   }
   for (const std::string& warning : resolved.warnings) progress(options, "warning: " + warning);
   return resolved;
@@ -90,12 +95,36 @@ bool withinLimits(const RobotModel& robot, const Path& path) {
                      [&robot](const Configuration& q) { return robot.withinLimits(q); });
 }
 
-/** The seed as the answer when no solver is selected. */
-void returnSeed(const PlanOptions& options, PlanResult& result) {
-  progress(options, "optimiser: none selected (plugins.solver: none); returning the seed");
+/** Shortens the certified seed when a shortener is selected; later stages start from it. */
+void shortenStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
+                  const Scene& scene, const PlanOptions& options, PlanResult& result, Path& path) {
+  if (problem.plugins.shortener == "none") return;
+  std::unique_ptr<PathShortener> shortener = registry.createPathShortener(problem.plugins.shortener);
+  progress(options, "shortener: running " + problem.plugins.shortener);
+  const auto start = std::chrono::steady_clock::now();
+  const ShortenerRequest request{*scene.checker,
+                                 path,
+                                 resolved.shortener_parameters,
+                                 problem.rng_seed,
+                                 Termination(0.0, options.cancel),
+                                 0.0};
+  ShortenerResult shortened = shortener->shorten(request);
+  result.shortened = detail::summarise(problem, scene, shortened.path, secondsSince(start));
+  result.shortener_message = shortened.message;
+  progress(options, "shortener: " + std::to_string(shortened.accepted) + " of " +
+                        std::to_string(shortened.tried) + " shortcuts taken, length " +
+                        formatDouble(result.shortened->path_length) +
+                        (shortened.message.empty() ? "" : "; " + shortened.message));
+  path = std::move(shortened.path);
+}
+
+/** The seed (or its shortened form) as the answer when no solver is selected. */
+void returnUnoptimized(const Problem& problem, const Scene& scene, const Path& path,
+                       const PlanOptions& options, PlanResult& result) {
+  progress(options, "optimiser: none selected (plugins.solver: none); returning the path as it is");
   result.optimized.ran = false;
   result.optimized.stopped_by = "not_run";
-  result.path = result.seed_path;
+  result.path = result.shortened ? toProblemPath(problem, *scene.robot, path) : result.seed_path;
   result.status = PlanStatus::Success;
 }
 
@@ -118,10 +147,11 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
     result.message = "seed planner " + problem.plugins.seed + " returned a path that is not certified free";
     return result;
   }
+  shortenStage(problem, registry, resolved, scene, options, result, seed);
   if (optimizes(problem)) {
     detail::optimizeStage(problem, registry, resolved, scene, seed, options, result);
   } else {
-    returnSeed(options, result);
+    returnUnoptimized(problem, scene, seed, options, result);
   }
   return result;
 }

@@ -49,11 +49,12 @@ fs::path relativeTo(const fs::path& folder, const std::string& value) {
 void readPlugins(const detail::Fields& doc, Problem& problem) {
   if (!doc.has("plugins")) return;
   const detail::Fields plugins = doc.map("plugins");
-  plugins.allowOnly({"robot", "collision", "seed", "solver"});
+  plugins.allowOnly({"robot", "collision", "seed", "solver", "shortener"});
   problem.plugins.robot = plugins.string("robot", problem.plugins.robot);
   problem.plugins.collision = plugins.string("collision", problem.plugins.collision);
   problem.plugins.seed = plugins.string("seed", problem.plugins.seed);
   problem.plugins.solver = plugins.string("solver", problem.plugins.solver);
+  problem.plugins.shortener = plugins.string("shortener", problem.plugins.shortener);
 }
 
 // A plugin's section kept as text: it is validated once the plugin, and so its declared
@@ -85,12 +86,12 @@ void readSeedPlanner(const detail::Fields& doc, Problem& problem) {
   }
 }
 
-void readBvpSolver(const detail::Fields& doc, Problem& problem) {
-  if (!doc.has("bvp_solver")) return;
-  const detail::Fields section = doc.map("bvp_solver");
-  for (const std::string& key : section.keys()) {
-    problem.bvp_solver_sections[key] = rawSection(section.map(key));
-  }
+/** A section of plugin sections (bvp_solver, path_shortener): one map per plugin name. */
+void readPluginSections(const detail::Fields& doc, const char* group,
+                        std::map<std::string, PluginSection>& out) {
+  if (!doc.has(group)) return;
+  const detail::Fields section = doc.map(group);
+  for (const std::string& key : section.keys()) out[key] = rawSection(section.map(key));
 }
 
 void readVariational(const detail::Fields& doc, VariationalOptions& options) {
@@ -211,8 +212,8 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   }
   const detail::Fields doc(root, "", locator);
   doc.allowOnly({"format_version", "robot", "world", "angle_unit", "start", "goal", "padding", "srdf",
-                 "tip_link", "allowed_collisions", "plugins", "seed_planner", "bvp_solver", "variational",
-                 "multi_start"});
+                 "tip_link", "allowed_collisions", "plugins", "seed_planner", "bvp_solver", "path_shortener",
+                 "variational", "multi_start"});
   problem.format_version = static_cast<int>(doc.integer("format_version", kFormatVersion));
   if (problem.format_version != kFormatVersion) {
     doc.fail("format_version", "unsupported version " + std::to_string(problem.format_version) +
@@ -236,13 +237,14 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   for (const char* key : {"robot", "world", "start", "goal"}) problem.key_locations[key] = doc.where(key);
   if (doc.has("plugins")) {
     const detail::Fields plugins = doc.map("plugins");
-    for (const char* key : {"robot", "collision", "seed", "solver"}) {
+    for (const char* key : {"robot", "collision", "seed", "solver", "shortener"}) {
       problem.key_locations[plugins.path(key)] = plugins.has(key) ? plugins.where(key) : doc.where("plugins");
     }
   }
   readPlugins(doc, problem);
   readSeedPlanner(doc, problem);
-  readBvpSolver(doc, problem);
+  readPluginSections(doc, "bvp_solver", problem.bvp_solver_sections);
+  readPluginSections(doc, "path_shortener", problem.path_shortener_sections);
   readVariational(doc, problem.variational);
   if (doc.has("variational")) {
     const detail::Fields v = doc.map("variational");

@@ -20,27 +20,47 @@ PluginSelection selectPlugins(const Problem& problem, const PluginRegistry& regi
   return selected;
 }
 
+namespace {
+
+/** One selectable plugin kind: its plugins key, its sections' group and its sections. */
+struct Selectable {
+  PluginKind kind;
+  const std::string& name;  ///< the selected plugin; "none" for an optional stage left out
+  const char* group;
+  const std::map<std::string, PluginSection>& sections;
+  const char* noun;
+};
+
+/** The selected plugin's validated parameters (empty for "none"); warns of sections that
+ *  configure plugins that are not installed. */
+ParameterSet resolveOne(const Problem& problem, const PluginRegistry& registry, const Selectable& s,
+                        std::vector<std::string>& warnings) {
+  for (const std::string& section : detail::sectionsWithoutPlugin(registry, s.kind, s.group, s.sections)) {
+    warnings.push_back(section + " configures a " + s.noun + " that is not installed; ignored");
+  }
+  if (s.kind != PluginKind::SeedPlanner && s.name == "none") return {};
+  const std::string key = "plugins." + toString(s.kind);
+  return detail::pluginParameters(problem, registry.info(s.kind, s.name, locate(problem, key)), s.group,
+                                  s.sections);
+}
+
+}  // namespace
+
 ResolvedPlugins resolvePlugins(const Problem& problem, const PluginRegistry& registry) {
-  ResolvedPlugins resolved;
-  const PluginInfo& seed =
-      registry.info(PluginKind::SeedPlanner, problem.plugins.seed, locate(problem, "plugins.seed"));
-  resolved.seed_parameters =
-      detail::pluginParameters(problem, seed, "seed_planner", problem.seed_planner_sections);
-  if (problem.plugins.solver != "none") {
-    const PluginInfo& solver =
-        registry.info(PluginKind::BvpSolver, problem.plugins.solver, locate(problem, "plugins.solver"));
-    resolved.solver_parameters =
-        detail::pluginParameters(problem, solver, "bvp_solver", problem.bvp_solver_sections);
-  }
-  for (const std::string& section : detail::sectionsWithoutPlugin(
-           registry, PluginKind::SeedPlanner, "seed_planner", problem.seed_planner_sections)) {
-    resolved.warnings.push_back(section + " configures a seed planner that is not installed; ignored");
-  }
-  for (const std::string& section : detail::sectionsWithoutPlugin(
-           registry, PluginKind::BvpSolver, "bvp_solver", problem.bvp_solver_sections)) {
-    resolved.warnings.push_back(section + " configures a BVP solver that is not installed; ignored");
-  }
-  return resolved;
+  ResolvedPlugins r;
+  const PluginSelection& p = problem.plugins;
+  r.seed_parameters = resolveOne(
+      problem, registry,
+      {PluginKind::SeedPlanner, p.seed, "seed_planner", problem.seed_planner_sections, "seed planner"},
+      r.warnings);
+  r.solver_parameters = resolveOne(
+      problem, registry,
+      {PluginKind::BvpSolver, p.solver, "bvp_solver", problem.bvp_solver_sections, "BVP solver"}, r.warnings);
+  r.shortener_parameters = resolveOne(problem, registry,
+                                      {PluginKind::PathShortener, p.shortener, "path_shortener",
+                                       problem.path_shortener_sections, "path shortener"},
+                                      r.warnings);
+  return r;
 }
 
 Scene buildScene(const Problem& problem, const PluginRegistry& registry) {

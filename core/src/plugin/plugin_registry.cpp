@@ -20,6 +20,7 @@ std::string toString(PluginKind kind) {
     case PluginKind::CollisionBackend: return "collision";
     case PluginKind::SeedPlanner: return "seed";
     case PluginKind::BvpSolver: return "solver";
+    case PluginKind::PathShortener: return "shortener";
   }
   return "unknown";
 }
@@ -172,6 +173,13 @@ void PluginRegistry::addBvpSolver(const std::string& name, const std::string& de
   add(std::move(entry));
 }
 
+void PluginRegistry::addPathShortener(const std::string& name, const std::string& description,
+                                      std::vector<ParameterSpec> parameters, PathShortenerFactory factory) {
+  Entry entry{{PluginKind::PathShortener, name, description, {}, std::move(parameters), {}}, {}, {}, {}, {}};
+  entry.shortener = std::move(factory);
+  add(std::move(entry));
+}
+
 bool PluginRegistry::has(PluginKind kind, const std::string& name) const {
   return entries_.count({kind, name}) != 0;
 }
@@ -231,6 +239,11 @@ std::unique_ptr<SeedPlanner> PluginRegistry::createSeedPlanner(const std::string
 std::unique_ptr<BvpSolver> PluginRegistry::createBvpSolver(const std::string& name,
                                                            const std::string& where) const {
   return find(PluginKind::BvpSolver, name, where).solver();
+}
+
+std::unique_ptr<PathShortener> PluginRegistry::createPathShortener(const std::string& name,
+                                                                   const std::string& where) const {
+  return find(PluginKind::PathShortener, name, where).shortener();
 }
 
 }  // namespace varplan

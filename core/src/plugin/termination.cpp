@@ -12,6 +12,15 @@ Termination::Termination(double seconds, const CancelToken* token) : token_(toke
   }
 }
 
+Termination Termination::withDeadline(double seconds) const {
+  Termination out(seconds, token_);
+  if (has_deadline_ && (!out.has_deadline_ || deadline_ < out.deadline_)) {
+    out.has_deadline_ = true;
+    out.deadline_ = deadline_;
+  }
+  return out;
+}
+
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -28,6 +28,7 @@ struct Scene {
 struct ResolvedPlugins {
   ParameterSet seed_parameters;
   ParameterSet solver_parameters;     ///< empty when plugins.solver is "none"
+  ParameterSet shortener_parameters;  ///< empty when plugins.shortener is "none"
   std::vector<std::string> warnings;  ///< sections of plugins that are not installed
 };
 /** \brief The problem's plugins with the robot model and collision backend it leaves unnamed
@@ -112,6 +113,8 @@ struct PlanResult {
   std::size_t seed_milestones = 0;  ///< milestones (or samples) the seed planner generated
   double seed_time_s = 0.0;         ///< seconds the seed planner ran, found or not
   std::optional<PathSummary> seed;
+  std::optional<PathSummary> shortened;  ///< the shortener's output; empty when none ran
+  std::string shortener_message;         ///< why the shortener's path was refused, if it was
   OptimizationSummary optimized;
   Path seed_path;                                    ///< problem units; first/last exactly start/goal
   Path path;                                         ///< the returned path, problem units

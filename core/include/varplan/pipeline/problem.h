@@ -23,7 +23,8 @@ struct PluginSelection {
   std::string robot;
   std::string collision;
   std::string seed = "sbl";
-  std::string solver = "kinsol";  ///< "none": return the seed, optimise nothing
+  std::string solver = "kinsol";   ///< "none": return the seed, optimise nothing
+  std::string shortener = "none";  ///< between seed and solver; "none": no shortening
 };
 
 /** \brief Parameters of the variational optimisation (contract section `variational`). */
@@ -74,6 +75,7 @@ struct Problem {
   /** Plugin sections (seed_planner.<name>, bvp_solver.<name>), validated when selected. */
   std::map<std::string, PluginSection> seed_planner_sections;
   std::map<std::string, PluginSection> bvp_solver_sections;
+  std::map<std::string, PluginSection> path_shortener_sections;
   VariationalOptions variational;
   MultiStartOptions multi_start;
   /** Where top-level and plugin keys were read ("file:line:column" or a --set argument),

@@ -13,6 +13,7 @@
 #include "varplan/plugin/boundary_value_problem.h"
 #include "varplan/plugin/collision_backend.h"
 #include "varplan/plugin/parameters.h"
+#include "varplan/plugin/path_shortener.h"
 #include "varplan/plugin/robot_model.h"
 #include "varplan/plugin/seed_planner.h"
 
@@ -23,6 +24,7 @@ using CollisionBackendFactory = std::function<std::unique_ptr<CollisionBackend>(
     const RobotModel&, const World&, const CollisionOptions&)>;
 using SeedPlannerFactory = std::function<std::unique_ptr<SeedPlanner>()>;
 using BvpSolverFactory = std::function<std::unique_ptr<BvpSolver>()>;
+using PathShortenerFactory = std::function<std::unique_ptr<PathShortener>()>;
 
 /** \brief What a robot-model plugin reads, and the collision backend that suits it, so that
  *  a problem naming no plugins gets them from its robot file alone. */
@@ -31,8 +33,9 @@ struct RobotModelTraits {
   std::string default_collision;             ///< the collision backend used when none is named
 };
 
-enum class PluginKind { RobotModel, CollisionBackend, SeedPlanner, BvpSolver };
-/** \brief "robot", "collision", "seed" or "solver": the keys of the problem's plugins section. */
+enum class PluginKind { RobotModel, CollisionBackend, SeedPlanner, BvpSolver, PathShortener };
+/** \brief "robot", "collision", "seed", "solver" or "shortener": the keys of the problem's plugins section.
+ */
 std::string toString(PluginKind kind);
 
 struct PluginInfo {
@@ -62,6 +65,8 @@ class PluginRegistrar {
                               std::vector<ParameterSpec> parameters, SeedPlannerFactory factory) = 0;
   virtual void addBvpSolver(const std::string& name, const std::string& description,
                             std::vector<ParameterSpec> parameters, BvpSolverFactory factory) = 0;
+  virtual void addPathShortener(const std::string& name, const std::string& description,
+                                std::vector<ParameterSpec> parameters, PathShortenerFactory factory) = 0;
 };
 
 /** \brief The catalogue of plugins: factories by kind and name.
@@ -92,6 +97,8 @@ class PluginRegistry : public PluginRegistrar {
                       std::vector<ParameterSpec> parameters, SeedPlannerFactory factory) override;
   void addBvpSolver(const std::string& name, const std::string& description,
                     std::vector<ParameterSpec> parameters, BvpSolverFactory factory) override;
+  void addPathShortener(const std::string& name, const std::string& description,
+                        std::vector<ParameterSpec> parameters, PathShortenerFactory factory) override;
 
   /** \brief Throw InputError(where, ...) naming the plugin, where the registry looked
    *  and what exists, when no plugin of that kind has that name. */
@@ -104,6 +111,8 @@ class PluginRegistry : public PluginRegistrar {
                                                  const std::string& where = "plugins.seed") const;
   std::unique_ptr<BvpSolver> createBvpSolver(const std::string& name,
                                              const std::string& where = "plugins.solver") const;
+  std::unique_ptr<PathShortener> createPathShortener(const std::string& name,
+                                                     const std::string& where = "plugins.shortener") const;
 
   bool has(PluginKind kind, const std::string& name) const;
   /** \brief The robot-model plugin that reads files with this file's extension (the first by
@@ -122,6 +131,7 @@ class PluginRegistry : public PluginRegistrar {
     CollisionBackendFactory collision;
     SeedPlannerFactory seed;
     BvpSolverFactory solver;
+    PathShortenerFactory shortener{};
   };
   void add(Entry entry);
   const Entry& find(PluginKind kind, const std::string& name, const std::string& where) const;

@@ -27,8 +27,9 @@ class Termination {
   /** \param seconds time allowed from now; <= 0 or infinity: no deadline. */
   explicit Termination(double seconds, const CancelToken* token = nullptr);
 
-  /** \brief The same cancel token with a deadline `seconds` from now (<= 0: none). */
-  Termination withDeadline(double seconds) const { return Termination(seconds, token_); }
+  /** \brief The same cancel token with a deadline `seconds` from now (<= 0: none), or this
+   *  one's deadline where that comes first: a stage's own limit never extends its caller's. */
+  Termination withDeadline(double seconds) const;
 
   bool timedOut() const { return has_deadline_ && Clock::now() >= deadline_; }
   bool cancelled() const { return token_ != nullptr && token_->cancelled(); }

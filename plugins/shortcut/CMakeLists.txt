@@ -1,0 +1,1 @@
+varplan_add_plugin(shortcut SOURCES shortcut_plugin.cpp shortcut_shortener.cpp)
