@@ -23,6 +23,12 @@ if(VARPLAN_WERROR)
 endif()
 if(VARPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # Under ASan, Eigen stops trusting malloc's 16-byte alignment and over-allocates with an
+  # offset; libompl (built without ASan) then frees Eigen storage that our instantiation of
+  # an Eigen template allocated (the symbol binds across libraries): "attempting free on
+  # address which was not malloc()-ed". ASan's malloc is 16-byte aligned on x86-64, so keep
+  # Eigen's allocation the same as the system libraries'.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -44,13 +44,15 @@ Spawned spawn(const std::vector<std::string>& argv) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, double(usage.ru_maxrss) / 1024.0};
 }
 
+/** The child's result, or an empty object when it wrote none (it crashed or was killed). */
 nlohmann::json readJson(const fs::path& file) {
   std::ifstream in(file);
-  if (!in) return {};
+  if (!in) return nlohmann::json::object();
   try {
-    return nlohmann::json::parse(in);
+    nlohmann::json parsed = nlohmann::json::parse(in);
+    return parsed.is_object() ? parsed : nlohmann::json::object();
   } catch (const nlohmann::json::exception&) {
-    return {};
+    return nlohmann::json::object();
   }
 }
 
