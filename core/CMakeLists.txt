@@ -39,6 +39,11 @@ target_include_directories(varplan_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(Threads REQUIRED)
 target_link_libraries(varplan_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+if(VARPLAN_SANITIZE)
+  # Whatever links this sanitized core (an out-of-tree plugin too) must allocate Eigen storage
+  # as it does: see the top-level CMakeLists.txt.
+  target_compile_definitions(varplan_core PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 set_target_properties(varplan_core PROPERTIES
   OUTPUT_NAME varplan_core
   EXPORT_NAME core

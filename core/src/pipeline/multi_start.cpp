@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "varplan/plugin/errors.h"
 #include "varplan/plugin/path_utils.h"
 
 namespace varplan {
@@ -41,8 +42,8 @@ bool sameTopology(const PathChecker& checker, const Path& a, const Path& b, int 
 
 namespace {
 
-/** The runs: seeds rng_seed, rng_seed + 1, ...; and, when optimising, the straight segment
- *  with the smooth penalty (one more topology at little cost). */
+/** The runs: seeds rng_seed, rng_seed + 1, ...; and, when optimising, the guess planner's
+ *  path (the straight segment by default) with the smooth penalty. */
 std::vector<Problem> startProblems(const Problem& problem, MultiStartResult& out) {
   std::vector<Problem> problems;
   for (int k = 0; k < problem.multi_start.seeds; ++k) {
@@ -51,12 +52,13 @@ std::vector<Problem> startProblems(const Problem& problem, MultiStartResult& out
     problems.push_back(std::move(p));
     out.runs.push_back({problem.plugins.seed, problems.back().rng_seed, {}, false, -1, 0.0});
   }
-  if (problem.plugins.solver != "none" && problem.plugins.seed != "straight_line") {
+  const std::string& guess = problem.multi_start.guess_planner;
+  if (problem.plugins.solver != "none" && guess != "none" && problem.plugins.seed != guess) {
     Problem p = problem;
-    p.plugins.seed = "straight_line";
+    p.plugins.seed = guess;
     p.variational.potential = PotentialKind::Smooth;
     problems.push_back(std::move(p));
-    out.runs.push_back({"straight_line+smooth", problem.rng_seed, {}, false, -1, 0.0});
+    out.runs.push_back({guess + "+smooth", problem.rng_seed, {}, false, -1, 0.0});
   }
   return problems;
 }
@@ -150,6 +152,11 @@ MultiStartResult planMultiStart(const Problem& problem, const PluginRegistry& re
   const std::vector<Problem> problems = startProblems(problem, out);
   // Validate once on this thread, so that bad input is an InputError, not a failed run.
   (void)resolvePlugins(problem, registry);
+  const std::string& guess = problem.multi_start.guess_planner;
+  if (guess != "none" && !registry.has(PluginKind::SeedPlanner, guess)) {
+    throw InputError(problem.where("multi_start.guess_planner"),
+                     "multi_start.guess_planner: unknown seed plugin '" + guess + "' (or none)");
+  }
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int wanted = problem.multi_start.threads > 0 ? problem.multi_start.threads : static_cast<int>(cores);
   out.threads = std::max(1, std::min<int>(wanted, static_cast<int>(problems.size())));

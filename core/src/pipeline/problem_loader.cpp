@@ -135,13 +135,14 @@ void readVariational(const detail::Fields& doc, VariationalOptions& options) {
 void readMultiStart(const detail::Fields& doc, MultiStartOptions& options) {
   if (!doc.has("multi_start")) return;
   const detail::Fields m = doc.map("multi_start");
-  m.allowOnly({"seeds", "threads", "time_budget"});
+  m.allowOnly({"seeds", "threads", "time_budget", "guess_planner"});
   options.seeds = static_cast<int>(m.integer("seeds", options.seeds));
   if (options.seeds < 1) m.fail("seeds", "must be at least 1");
   options.threads = static_cast<int>(m.integer("threads", options.threads));
   if (options.threads < 0) m.fail("threads", "must be >= 0");
   options.time_budget = m.number("time_budget", options.time_budget);
   if (options.time_budget < 0.0) m.fail("time_budget", "must be >= 0");
+  options.guess_planner = m.string("guess_planner", options.guess_planner);
 }
 
 void readRobotOptions(const detail::Fields& doc, const fs::path& folder, Problem& problem) {

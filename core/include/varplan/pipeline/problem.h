@@ -46,6 +46,9 @@ struct MultiStartOptions {
   int seeds = 1;
   int threads = 0;
   double time_budget = 0.0;
+  /** When optimising, one more run starts from this seed planner's guess with the smooth
+   *  penalty (one more topology at little cost); "none": no such run. */
+  std::string guess_planner = "straight_line";
 };
 
 /** \brief One key of a plugin's problem-file section, kept as YAML text until the plugin is
