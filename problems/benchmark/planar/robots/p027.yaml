@@ -1,0 +1,6 @@
+# Made by tools/design/generate_planar_benchmark.py --seed 1000: problem 27, 2 joints, 7 obstacles, draw 4
+planar_chain:
+  base: [0, 0]
+  link_lengths: [25.507, 24.493]
+  link_width: 2.0
+  joint_limits: [[-180, 180], [-150, 150]]

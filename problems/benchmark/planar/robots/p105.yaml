@@ -1,0 +1,6 @@
+# Made by tools/design/generate_planar_benchmark.py --seed 1000: problem 105, 2 joints, 4 obstacles, draw 2
+planar_chain:
+  base: [0, 0]
+  link_lengths: [19.788, 30.212]
+  link_width: 2.0
+  joint_limits: [[-180, 180], [-150, 150]]
