@@ -165,6 +165,7 @@ void fixSmallProjection(const std::shared_ptr<ob::RealVectorStateSpace>& space,
   std::vector<unsigned> axes{0};
   if (dof == 2) axes.push_back(1);
   const auto projection = std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space, axes);
+  // Handed to each projection planner directly: the space's setup() re-registers its own default.
   if (auto* p = dynamic_cast<og::SBL*>(planner.get())) p->setProjectionEvaluator(projection);
   if (auto* p = dynamic_cast<og::KPIECE1*>(planner.get())) p->setProjectionEvaluator(projection);
   if (auto* p = dynamic_cast<og::BKPIECE1*>(planner.get())) p->setProjectionEvaluator(projection);

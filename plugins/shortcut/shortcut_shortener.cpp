@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <random>
 
+#include "varplan/plugin/path_utils.h"
+
 namespace varplan::shortcut {
 namespace {
 
@@ -14,12 +16,6 @@ constexpr double kMinGain = 1e-3;  // a shortcut must save this share of the pat
 struct Vertices {
   Path q;
   std::vector<double> d;
-};
-
-/** A point along the path at arc length s: the segment it lies on and its configuration. */
-struct Along {
-  std::size_t segment;
-  Configuration q;
 };
 
 class Shortcutter {
@@ -73,24 +69,13 @@ class Shortcutter {
     if (out.q.back() == path_.q.back()) path_ = std::move(out);  // a stop midway keeps the old path
   }
 
-  Along at(double s, const std::vector<double>& cumulative) const {
-    const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), s);
-    const std::size_t k =
-        std::min<std::size_t>(std::max<std::ptrdiff_t>(it - cumulative.begin(), 1) - 1, path_.q.size() - 2);
-    const double span = cumulative[k + 1] - cumulative[k];
-    const double t = span > 0.0 ? std::clamp((s - cumulative[k]) / span, 0.0, 1.0) : 0.0;
-    return {k, path_.q[k] + t * (path_.q[k + 1] - path_.q[k])};
-  }
-
   /** One random shortcut between two points along the path; true if it was taken. */
   bool tryOne() {
-    std::vector<double> cumulative{0.0};
-    for (std::size_t k = 1; k < path_.q.size(); ++k)
-      cumulative.push_back(cumulative.back() + (path_.q[k] - path_.q[k - 1]).norm());
+    const std::vector<double> cumulative = cumulativeLengths(path_.q);
     std::uniform_real_distribution<double> pick(0.0, cumulative.back());
     double s1 = pick(rng_), s2 = pick(rng_);
     if (s1 > s2) std::swap(s1, s2);
-    const Along a = at(s1, cumulative), b = at(s2, cumulative);
+    const PathPoint a = pointAtLength(path_.q, cumulative, s1), b = pointAtLength(path_.q, cumulative, s2);
     if (a.segment == b.segment) return false;  // inside one straight segment: nothing to gain
     // Worth a certified check only if it saves a noticeable share of the path.
     const double along = s2 - s1, straight = (b.q - a.q).norm();

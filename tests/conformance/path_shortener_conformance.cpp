@@ -3,7 +3,6 @@
 // kept; the same seed gives the same path; a cancelled run still returns a valid path. And the
 // public shorten() refuses whatever a shortener returns that is not a valid shorter path.
 #include "conformance/conformance.h"
-#include "planar_chain_model.h"
 #include "support/independent_check.h"
 #include "varplan/plugin/path_utils.h"
 
@@ -21,8 +20,7 @@ struct Seeded {
   Seeded() {
     const PlanResult result = plan(problem, installedPlugins());
     seed = toInternalPath(problem, *scene.robot, result.seed_path);
-    const auto chain = planar_chain::loadPlanarChain(problem.robot);
-    spec = dynamic_cast<const planar_chain::PlanarChainModel&>(*chain).spec();
+    spec = chainSpecOf(problem.robot);
   }
 };
 

@@ -2,7 +2,6 @@
 // accepts, invalid ends refused with their status, a cancelled search that returns no path,
 // and the same path for the same seed.
 #include "conformance/conformance.h"
-#include "planar_chain_model.h"
 #include "support/independent_check.h"
 
 namespace varplan::test {
@@ -15,10 +14,9 @@ struct Planar {
   planar_chain::ChainSpec spec;
 
   explicit Planar(const std::string& file)
-      : problem(loadProblem(file)), scene(buildScene(problem, installedPlugins())) {
-    const auto chain = planar_chain::loadPlanarChain(problem.robot);
-    spec = dynamic_cast<const planar_chain::PlanarChainModel&>(*chain).spec();
-  }
+      : problem(loadProblem(file)),
+        scene(buildScene(problem, installedPlugins())),
+        spec(chainSpecOf(problem.robot)) {}
 
   Configuration start() const { return toInternal(problem, *scene.robot, problem.start, "start"); }
   Configuration goal() const { return toInternal(problem, *scene.robot, problem.goal, "goal"); }

@@ -64,6 +64,12 @@ inline std::vector<std::vector<Pt>> linkRectangles(const planar_chain::ChainSpec
   return out;
 }
 
+/** The chain behind a planar robot file, as the independent check takes it. */
+inline planar_chain::ChainSpec chainSpecOf(const RobotSource& source) {
+  const auto chain = planar_chain::loadPlanarChain(source);
+  return dynamic_cast<const planar_chain::PlanarChainModel&>(*chain).spec();
+}
+
 /** Whether configuration q collides with a polygon, the bounds, or itself (non-adjacent links). */
 inline bool collidesIndependently(const planar_chain::ChainSpec& spec, const World& world,
                                   const Eigen::VectorXd& q) {

@@ -14,19 +14,7 @@ namespace {
 
 /** The configuration at arc-length fraction s of a polyline. */
 Configuration atFraction(const Path& path, const std::vector<double>& cumulative, double s) {
-  const double target = s * cumulative.back();
-  const auto upper = std::lower_bound(cumulative.begin(), cumulative.end(), target);
-  const std::size_t k =
-      std::min<std::size_t>(std::max<std::ptrdiff_t>(upper - cumulative.begin(), 1), path.size() - 1);
-  const double span = cumulative[k] - cumulative[k - 1];
-  const double t = span > 0.0 ? (target - cumulative[k - 1]) / span : 0.0;
-  return path[k - 1] + std::clamp(t, 0.0, 1.0) * (path[k] - path[k - 1]);
-}
-
-std::vector<double> cumulativeLengths(const Path& path) {
-  std::vector<double> out{0.0};
-  for (std::size_t k = 1; k < path.size(); ++k) out.push_back(out.back() + (path[k] - path[k - 1]).norm());
-  return out;
+  return pointAtLength(path, cumulative, s * cumulative.back()).q;
 }
 
 }  // namespace

@@ -17,23 +17,30 @@ Eigen::VectorXd uniformParameters(std::size_t points) {
   return Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(points), 0.0, 1.0);
 }
 
+std::vector<double> cumulativeLengths(const Path& path) {
+  std::vector<double> out{0.0};
+  for (std::size_t k = 1; k < path.size(); ++k) out.push_back(out.back() + (path[k] - path[k - 1]).norm());
+  return out;
+}
+
+PathPoint pointAtLength(const Path& path, const std::vector<double>& cumulative, double s) {
+  const auto upper = std::lower_bound(cumulative.begin(), cumulative.end(), s);
+  const std::size_t k =
+      std::min<std::size_t>(std::max<std::ptrdiff_t>(upper - cumulative.begin(), 1), path.size() - 1);
+  const double span = cumulative[k] - cumulative[k - 1];
+  const double t = span > 0.0 ? std::clamp((s - cumulative[k - 1]) / span, 0.0, 1.0) : 0.0;
+  return {k - 1, path[k - 1] + t * (path[k] - path[k - 1])};
+}
+
 namespace {
 
 Path resampleByArcLength(const Path& path, std::size_t points) {
-  std::vector<double> cumulative(path.size(), 0.0);
-  for (std::size_t k = 1; k < path.size(); ++k) {
-    cumulative[k] = cumulative[k - 1] + (path[k] - path[k - 1]).norm();
-  }
-  const double total = cumulative.back();
+  const std::vector<double> cumulative = cumulativeLengths(path);
   Path out;
   out.reserve(points);
-  std::size_t segment = 0;
   for (std::size_t i = 0; i < points; ++i) {
-    const double s = total * static_cast<double>(i) / static_cast<double>(points - 1);
-    while (segment + 2 < path.size() && cumulative[segment + 1] < s) ++segment;
-    const double span = cumulative[segment + 1] - cumulative[segment];
-    const double t = span > 0.0 ? std::clamp((s - cumulative[segment]) / span, 0.0, 1.0) : 0.0;
-    out.push_back(path[segment] + t * (path[segment + 1] - path[segment]));
+    const double s = cumulative.back() * static_cast<double>(i) / static_cast<double>(points - 1);
+    out.push_back(pointAtLength(path, cumulative, s).q);
   }
   out.front() = path.front();
   out.back() = path.back();
