@@ -10,6 +10,7 @@ add_library(varplan_core SHARED
   src/kit/spatial/planar_extrusion.cpp
   src/pipeline/method.cpp
   src/pipeline/multi_start.cpp
+  src/pipeline/derived_settings.cpp
   src/pipeline/optimize_stage.cpp
   src/pipeline/pipeline_internal.cpp
   src/pipeline/plan_status.cpp

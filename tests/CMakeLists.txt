@@ -38,6 +38,7 @@ add_executable(varplan_tests
   plugins/spatial_backend_test.cpp
   plugins/urdf_model_test.cpp
   core/variational_test.cpp
+  core/push_out_test.cpp
   core/smooth_penalty_test.cpp
   core/multi_start_test.cpp
   cli/bundled_problems_test.cpp
@@ -128,7 +129,7 @@ add_test(NAME bad_input.sbl_start_in_collision COMMAND ${expect} 2 "start_in_col
   $<TARGET_FILE:varplan> plan ${bad}/start_in_collision.yaml --quiet --set plugins.seed=sbl)
 add_test(NAME bad_input.sbl_nonpositive_rho COMMAND ${expect} 2 "--set seed_planner.sbl.rho=0: seed_planner.sbl.rho: must be > 0 rad, got 0"
   $<TARGET_FILE:varplan> plan ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --quiet
-  --set seed_planner.sbl.rho=0)
+  --set plugins.seed=sbl --set seed_planner.sbl.rho=0)
 add_test(NAME sbl.no_path_is_exit_one COMMAND ${expect} 1 "no_seed: seed planner sbl found no path .milestone_limit"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/separate_components.yaml)
 if(VARPLAN_BUILD_BENCHMARKS)
@@ -175,7 +176,7 @@ add_test(NAME spatial.iiwa_shelf.bullet_checked_by_fcl
           --set seed_planner.time_limit=600)
 # A MotionBenchMaker UR5 problem, imported at test time (the arm base 0.91 m up on its offset
 # joint), seeded by SBL (the wrist turns from one end of its range to the other: SBL needs
-# its grid to change projection here) and by OMPL.
+# its grid to change projection here) and by the default pipeline.
 set(ur5_mbm ${PROJECT_SOURCE_DIR}/problems/mbm/ur5/table_pick_ur5)
 set(ur5 ${CMAKE_CURRENT_BINARY_DIR}/ur5_table_pick_0001.yaml)
 add_test(NAME spatial.import_moveit.ur5
@@ -183,11 +184,11 @@ add_test(NAME spatial.import_moveit.ur5
           --robot ${PROJECT_SOURCE_DIR}/robots/ur5_robotiq85/ur5.urdf
           --srdf ${PROJECT_SOURCE_DIR}/robots/ur5_robotiq85/ur5.srdf -o ${ur5})
 set_tests_properties(spatial.import_moveit.ur5 PROPERTIES FIXTURES_SETUP ur5_problem)
+add_test(NAME spatial.ur5_table_pick.sbl.bullet_checked_by_fcl
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${ur5} bullet fcl --set pipeline=paper --set seed_planner.time_limit=600)
 add_test(NAME spatial.ur5_table_pick.bullet_checked_by_fcl
   COMMAND ${e2e} $<TARGET_FILE:varplan> ${ur5} bullet fcl --set seed_planner.time_limit=600)
-add_test(NAME spatial.ur5_table_pick.ompl.bullet_checked_by_fcl
-  COMMAND ${e2e} $<TARGET_FILE:varplan> ${ur5} bullet fcl --set plugins.seed=ompl --set seed_planner.time_limit=600)
-set_tests_properties(spatial.ur5_table_pick.bullet_checked_by_fcl spatial.ur5_table_pick.ompl.bullet_checked_by_fcl
+set_tests_properties(spatial.ur5_table_pick.sbl.bullet_checked_by_fcl spatial.ur5_table_pick.bullet_checked_by_fcl
   PROPERTIES FIXTURES_REQUIRED ur5_problem)
 # A bundled MotionBenchMaker Panda problem, imported at test time.
 set(mbm ${PROJECT_SOURCE_DIR}/problems/mbm/panda/table_pick_panda)

@@ -50,6 +50,12 @@ void DensityGrid::erase(int milestone, const Eigen::VectorXd& q) {
   keys_.pop_back();
 }
 
+const std::vector<int>& DensityGrid::cellOf(const Eigen::VectorXd& q) const {
+  static const std::vector<int> kNone;
+  const auto it = index_.find(keyOf(q));
+  return it == index_.end() ? kNone : cells_[it->second];
+}
+
 int DensityGrid::select(std::mt19937_64& rng) const {
   if (cells_.empty()) throw std::logic_error("DensityGrid::select: no milestones");
   const auto& cell = cells_[std::uniform_int_distribution<std::size_t>(0, cells_.size() - 1)(rng)];

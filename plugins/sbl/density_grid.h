@@ -24,6 +24,8 @@ class DensityGrid {
   void insert(int milestone, const Eigen::VectorXd& q);
   void erase(int milestone, const Eigen::VectorXd& q);
   bool empty() const { return cells_.empty(); }
+  /** \brief The milestones in the cell of q's projection (empty if none). */
+  const std::vector<int>& cellOf(const Eigen::VectorXd& q) const;
   /** \brief A milestone drawn with probability inversely proportional to its cell's count. */
   int select(std::mt19937_64& rng) const;
 

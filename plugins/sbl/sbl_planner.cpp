@@ -73,8 +73,8 @@ class Search {
       const int tree = static_cast<int>(expansion % 2);
       const int fresh = expand(tree);
       if (fresh < 0) continue;
-      const auto [other, gap] = nearest(nodes_[fresh].q, 1 - tree);
-      if (gap < rho_ && tryBridge(fresh, other)) return found();
+      const int other = bridgeCandidate(fresh);
+      if (other >= 0 && tryBridge(fresh, other)) return found();
     }
   }
 
@@ -129,6 +129,27 @@ class Search {
       if (distance > 0.0 && robot_.withinLimits(q)) return add(q, distance, tree, from);
     }
     return -1;
+  }
+
+  /** The other tree's milestone to bridge a new milestone to, or -1: the nearest if within
+   *  rho (the paper's rule), else the nearest of those that share its density-grid cell.
+   *  In many joints two trees rarely come within rho in every joint at once; sharing a cell
+   *  of the projection, as OMPL's SBL connects, happens often, and the lazy check refutes a
+   *  bad bridge at the cost of a few distance queries (docs/sbl.md). */
+  int bridgeCandidate(int fresh) const {
+    const Configuration& q = nodes_[fresh].q;
+    const auto [nearest_other, gap] = nearest(q, 1 - nodes_[fresh].tree);
+    if (gap < rho_) return nearest_other;
+    int best = -1;
+    double best_gap = std::numeric_limits<double>::infinity();
+    for (int k : grids_[1 - nodes_[fresh].tree].cellOf(q)) {
+      const double candidate_gap = maxNorm(q, nodes_[k].q);
+      if (candidate_gap < best_gap) {
+        best_gap = candidate_gap;
+        best = k;
+      }
+    }
+    return best;
   }
 
   std::pair<int, double> nearest(const Configuration& q, int tree) const {

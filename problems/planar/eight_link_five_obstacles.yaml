@@ -7,16 +7,5 @@ world: ../../worlds/planar/five_obstacles_wide.yaml
 angle_unit: deg
 start: [-49.9, 21.6, 2.5, 13.4, 11.0, 29.2, 17.1, 37.6]
 goal: [81.1, 27.8, 31.5, -14.1, 21.6, 7.0, -39.3, 39.1]
-plugins:
-  seed: sbl
-  solver: kinsol
-seed_planner:
-  rng_seed: 1
-  time_limit: 30
-  sbl:
-    max_milestones: 20000
-    rho: 30
-variational:
-  # Fine enough that no mesh segment sweeps the arm past the short reach of the
-  # potential (about 0.8 cm for c1 = 1e30, d0 = 0.1) between its midpoints.
-  mesh_points: 200
+# No plugins or quality settings: `varplan plan` runs the default pipeline on this case.
+# tools/reproduce-paper runs the paper's (pipeline: paper, SBL rho 30, 200 mesh points).

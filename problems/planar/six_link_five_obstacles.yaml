@@ -7,16 +7,5 @@ world: ../../worlds/planar/five_obstacles.yaml
 angle_unit: deg
 start: [45.7, -37.8, 39.4, -34.2, 35.8, 22.6]
 goal: [-81.7, -21.6, -21.2, 17.4, 14.0, 36.7]
-plugins:
-  seed: sbl
-  solver: kinsol
-seed_planner:
-  rng_seed: 1
-  time_limit: 30
-  sbl:
-    max_milestones: 20000
-    rho: 30
-variational:
-  # Fine enough that no mesh segment sweeps the arm past the short reach of the
-  # potential (about 0.8 cm for c1 = 1e30, d0 = 0.1) between its midpoints.
-  mesh_points: 200
+# No plugins or quality settings: `varplan plan` runs the default pipeline on this case.
+# tools/reproduce-paper runs the paper's (pipeline: paper, SBL rho 30, 200 mesh points).

@@ -7,16 +7,5 @@ world: ../../worlds/planar/four_obstacles.yaml
 angle_unit: deg
 start: [101.0, -15.7, -19.1, -31.5, -20.9, -27.8, -18.4, 3.3, -14.1, -20.3, 5.5, -36.6]
 goal: [179, -24.2, -7.7, -23.7, -29.8, -20.8, 29.7, 0.1, 31.2, -38.8, 35.5, -0.9]
-plugins:
-  seed: sbl
-  solver: kinsol
-seed_planner:
-  rng_seed: 1
-  time_limit: 30
-  sbl:
-    max_milestones: 20000
-    rho: 30
-variational:
-  # Fine enough that no mesh segment sweeps the arm past the short reach of the
-  # potential (about 0.8 cm for c1 = 1e30, d0 = 0.1) between its midpoints.
-  mesh_points: 200
+# No plugins or quality settings: `varplan plan` runs the default pipeline on this case.
+# tools/reproduce-paper runs the paper's (pipeline: paper, SBL rho 30, 200 mesh points).

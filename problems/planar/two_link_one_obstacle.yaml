@@ -7,16 +7,5 @@ world: ../../worlds/planar/one_obstacle.yaml
 angle_unit: deg
 start: [-55.7, -23.4]
 goal: [37.5, -39.2]
-plugins:
-  seed: sbl
-  solver: kinsol
-seed_planner:
-  rng_seed: 1
-  time_limit: 30
-  sbl:
-    max_milestones: 20000
-    rho: 30
-variational:
-  # Fine enough that no mesh segment sweeps the arm past the short reach of the
-  # potential (about 0.8 cm for c1 = 1e30, d0 = 0.1) between its midpoints.
-  mesh_points: 200
+# No plugins or quality settings: `varplan plan` runs the default pipeline on this case.
+# tools/reproduce-paper runs the paper's (pipeline: paper, SBL rho 30, 200 mesh points).

@@ -4,5 +4,3 @@ robot: ../../robots/planar/scaling/chain_12.yaml
 world: ../../worlds/planar/five_obstacles.yaml
 start: [60.0, 2.5, 2.5, 2.5, 2.5, 2.5, 2.5, 2.5, 2.5, 2.5, 2.5, 2.5]
 goal: [-80.0, -2.5, -2.5, -2.5, -2.5, -2.5, -2.5, -2.5, -2.5, -2.5, -2.5, -2.5]
-variational:
-  mesh_points: 200

@@ -4,5 +4,3 @@ robot: ../../robots/planar/scaling/chain_2.yaml
 world: ../../worlds/planar/five_obstacles.yaml
 start: [60.0, 15.0]
 goal: [-80.0, -15.0]
-variational:
-  mesh_points: 200

@@ -4,5 +4,3 @@ robot: ../../robots/planar/scaling/chain_4.yaml
 world: ../../worlds/planar/five_obstacles.yaml
 start: [60.0, 7.5, 7.5, 7.5]
 goal: [-80.0, -7.5, -7.5, -7.5]
-variational:
-  mesh_points: 200

@@ -4,5 +4,3 @@ robot: ../../robots/planar/scaling/chain_8.yaml
 world: ../../worlds/planar/five_obstacles.yaml
 start: [60.0, 3.75, 3.75, 3.75, 3.75, 3.75, 3.75, 3.75]
 goal: [-80.0, -3.75, -3.75, -3.75, -3.75, -3.75, -3.75, -3.75]
-variational:
-  mesh_points: 200

@@ -9,5 +9,3 @@ start: [-1.4, 0.5, 0, -1.2, 0, 0.9, 0]
 goal: [0, 0.9, 0, -1.1, 0, -0.5, 0]
 plugins:
   collision: bullet
-variational:
-  mesh_points: 100

@@ -9,7 +9,3 @@ start: [-90, 40, 0, 60, 0, 40, 0]
 goal: [0, 55, 0, 70, 0, -35, 0]
 plugins:
   collision: fcl
-seed_planner:
-  rng_seed: 1
-variational:
-  mesh_points: 200

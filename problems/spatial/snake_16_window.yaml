@@ -8,9 +8,5 @@ start: [0, 0, -20, 0, -25, 0, -25, 0, -25, 0, -25, 0, -25, 0, 0, 0]
 goal: [0, 0, 25, 0, 25, 0, 25, 0, 15, 0, 0, 0, 0, 0, 0, 0]
 plugins:
   collision: bullet
-seed_planner:
-  rng_seed: 1
-  sbl:
-    rho: 60          # 16 joints: SBL's default 30 deg found no seed within 50000 milestones
-variational:
-  mesh_points: 200
+# With plugins.seed: sbl this snake needs seed_planner.sbl.rho: 60 (SBL's default 30 deg
+# found no seed within 50000 milestones); the default pipeline's OMPL RRTConnect needs nothing.

@@ -95,10 +95,15 @@ void PrintTo(const PinnedCase& pinned, std::ostream* os) {
 TEST_P(PaperReproduction, KeepsItsMeasuredQuality) {
   PluginRegistry registry;
   registry.loadFrom(PluginRegistry::defaultSearchPath());
-  const Problem problem = loadProblem(std::string(VARPLAN_PROBLEMS_DIR "/planar/") + GetParam().file);
+  // The paper's pipeline with the settings tools/reproduce-paper gives it (PAPER_SETTINGS).
+  const Problem problem =
+      loadProblem(std::string(VARPLAN_PROBLEMS_DIR "/planar/") + GetParam().file,
+                  {"pipeline=paper", "seed_planner.sbl.rho=30", "seed_planner.sbl.max_milestones=20000",
+                   "variational.mesh_points=200"});
   const PlanResult result = plan(problem, registry);
   ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
   ASSERT_TRUE(result.optimized.ran);
+  EXPECT_FALSE(result.shortened.has_value());
   EXPECT_LE(result.optimized.path.path_length / result.seed->path_length, GetParam().max_ratio);
   EXPECT_GE(result.optimized.path.min_distance, GetParam().min_clearance);
   // The admissibility floor: min(seed clearance, peak-force distance d0/sqrt(2) = 0.0707) less

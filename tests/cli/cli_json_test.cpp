@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
 #include "varplan/commands.h"
@@ -37,20 +39,49 @@ TEST(CliJson, PlanWritesTheContractFields) {
   EXPECT_EQ(json["dof"], 6);
   EXPECT_EQ(json["angle_unit"], "deg");
   EXPECT_EQ(json["plugins"]["robot"], "planar_chain");
-  EXPECT_EQ(json["plugins"]["solver"], "none");
+  // The file names no plugins: the default pipeline.
+  EXPECT_EQ(json["plugins"]["seed"], "ompl");
+  EXPECT_EQ(json["plugins"]["shortener"], "shortcut");
+  EXPECT_EQ(json["plugins"]["solver"], "kinsol");
+  EXPECT_EQ(json["parameters"]["pipeline"], "default");
   EXPECT_GT(json["seed"]["min_distance"].get<double>(), 0.0);
   EXPECT_GT(json["seed"]["path_length"].get<double>(), 0.0);
-  EXPECT_TRUE(json["optimized"].is_null());  // no optimiser ran, and the JSON does not pretend
+  EXPECT_FALSE(json["optimized"].is_null());
   EXPECT_EQ(json["path"].front(), (std::vector<double>{-20, 10, 10, 10, 10, 10}));
   EXPECT_EQ(json["path"].back(), (std::vector<double>{120, -20, -20, -20, -10, 0}));
+  // c1 = 1/2 |goal - start|^2 in radians (the straight segment's kinetic energy), d0 = sqrt(2)
+  // clearance, the clearance 2 % of the chain's reach (links 10 + 9 + 8 + 7 + 6 + 5 = 45 plus
+  // the last link's half width, as sweepBounds() gives it).
+  const double degrees_squared = 140 * 140 + 30 * 30 + 30 * 30 + 30 * 30 + 20 * 20 + 10 * 10;
+  EXPECT_NEAR(json["parameters"]["variational.c1"].get<double>(),
+              0.5 * degrees_squared * std::pow(std::numbers::pi / 180, 2), 1e-12);
+  const double clearance = json["parameters"]["clearance"];
+  EXPECT_NEAR(clearance, 0.02 * 45, 0.02 * 2);
+  EXPECT_NEAR(json["parameters"]["variational.d0"].get<double>(), std::sqrt(2.0) * clearance, 1e-12);
+  EXPECT_EQ(json["clearance"]["target"].get<double>(), clearance);
+  EXPECT_GE(json["clearance"]["min_distance"].get<double>(), clearance);  // an open field
+  EXPECT_TRUE(json["clearance"]["below"].empty());
+}
+
+TEST(CliJson, ThePaperPipelineKeepsThePapersConstants) {
+  const CliRun run_result = runCli({"plan", kExample, "--quiet", "--set", "pipeline=paper"});
+  ASSERT_EQ(run_result.code, 0) << run_result.err;
+  const auto json = nlohmann::json::parse(run_result.out);
+  EXPECT_EQ(json["plugins"]["seed"], "sbl");
+  EXPECT_EQ(json["plugins"]["shortener"], "none");
+  EXPECT_TRUE(json["shortened"].is_null());
   EXPECT_EQ(json["parameters"]["variational.c1"], 1e30);
+  EXPECT_EQ(json["parameters"]["variational.d0"], 0.1);
+  EXPECT_EQ(json["parameters"]["clearance"], 0.0);
+  EXPECT_EQ(json["parameters"]["variational.mesh_points"], 0);
 }
 
 TEST(CliJson, TheShortenerStageIsReportedBetweenSeedAndPath) {
   const std::string detour = VARPLAN_PROBLEMS_DIR "/planar/six_link_five_obstacles.yaml";
-  const auto plain =
-      nlohmann::json::parse(runCli({"plan", detour, "--quiet", "--set", "plugins.solver=none"}).out);
-  EXPECT_TRUE(plain["shortened"].is_null());     // plugins.shortener: none by default
+  const auto plain = nlohmann::json::parse(
+      runCli({"plan", detour, "--quiet", "--set", "plugins.solver=none", "--set", "plugins.shortener=none"})
+          .out);
+  EXPECT_TRUE(plain["shortened"].is_null());     // plugins.shortener: none
   EXPECT_EQ(plain["path"], plain["seed_path"]);  // no shortener, no solver: the seed untouched
   const CliRun shortened =
       runCli({"plan", detour, "--quiet", "--set", "plugins.solver=none", "--set",

@@ -32,14 +32,28 @@ TEST(ProblemLoader, ReadsTheFileAndAppliesDefaults) {
   EXPECT_EQ(problem.start, (std::vector<double>{-90, 0}));
   EXPECT_EQ(problem.world.obstacles.size(), 1u);
   ASSERT_TRUE(problem.world.bounds.has_value());
-  EXPECT_DOUBLE_EQ(problem.variational.c1, 1e30);
+  EXPECT_FALSE(problem.variational.c1.has_value());  // derived from the clearance when planning
+  EXPECT_FALSE(problem.clearance.has_value());
+  EXPECT_EQ(problem.pipeline, PipelinePreset::Default);
   EXPECT_EQ(problem.variational.formulation, Formulation::Penalty);
+}
+
+TEST(ProblemLoader, ThePaperPipelineSetsSblAndNoShortenerUnlessKeysSay) {
+  const Problem paper = loadProblem(kGood, {"pipeline=paper", "plugins.seed=sbl"});
+  EXPECT_EQ(paper.pipeline, PipelinePreset::Paper);
+  EXPECT_EQ(paper.plugins.shortener, "none");
+  const Problem mixed = loadProblem(kGood, {"pipeline=paper", "plugins.shortener=shortcut"});
+  EXPECT_EQ(mixed.plugins.shortener, "shortcut");  // a single key overrides the preset
+  EXPECT_EQ(errorOf(kGood, {"pipeline=fast"}),
+            "--set pipeline=fast: pipeline: must be 'default' or 'paper', got 'fast'");
+  EXPECT_EQ(errorOf(kGood, {"clearance=-0.1"}),
+            "--set clearance=-0.1: clearance: must be a finite length >= 0 (world units)");
 }
 
 TEST(ProblemLoader, OverridesReachAnyDepth) {
   const Problem problem = loadProblem(kGood, {"variational.c1=1e15", "goal=[-10, 25]",
                                               "seed_planner.straight_line.points=7", "angle_unit=rad"});
-  EXPECT_DOUBLE_EQ(problem.variational.c1, 1e15);
+  EXPECT_DOUBLE_EQ(problem.variational.c1.value_or(0.0), 1e15);
   EXPECT_EQ(problem.goal, (std::vector<double>{-10, 25}));
   EXPECT_EQ(problem.seed_planner_sections.at("straight_line").at("points").yaml, "7");
   EXPECT_EQ(problem.angle_unit, AngleUnit::Radians);

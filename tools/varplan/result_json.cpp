@@ -1,6 +1,7 @@
 #include "varplan/result_json.h"
 
 #include <cmath>
+#include <optional>
 
 namespace varplan::cli {
 namespace {
@@ -19,6 +20,29 @@ nlohmann::json summaryJson(const PathSummary& summary) {
 
 nlohmann::json parameterJson(const ParameterValue& value) {
   return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
+}
+
+/** The certified least distance of the returned path: the last stage that produced it. */
+std::optional<double> returnedMinDistance(const PlanResult& result) {
+  if (result.status != PlanStatus::Success) return std::nullopt;
+  if (result.optimized.ran) return result.optimized.path.min_distance;
+  if (result.shortened) return result.shortened->min_distance;
+  if (result.seed) return result.seed->min_distance;
+  return std::nullopt;
+}
+
+/** The clearance asked for, the path's least distance, and the runs of points below it. */
+nlohmann::json clearanceJson(const PlanResult& result) {
+  const std::optional<double> least = returnedMinDistance(result);
+  nlohmann::json below = nlohmann::json::array();
+  for (const ClearanceShortfall& run : result.below_clearance) {
+    below.push_back({{"from_point", run.first_point},
+                     {"to_point", run.last_point},
+                     {"min_distance", number(run.min_distance)}});
+  }
+  return {{"target", result.clearance},
+          {"min_distance", least ? number(*least) : nlohmann::json(nullptr)},
+          {"below", below}};
 }
 
 }  // namespace
@@ -69,6 +93,7 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
   } else {
     out["optimized"] = nullptr;  // plugins.solver: none, or no seed to optimise
   }
+  out["clearance"] = clearanceJson(result);
   out["path"] = pathJson(result.path);
   out["seed_path"] = pathJson(result.seed_path);
   nlohmann::json parameters = nlohmann::json::object();

@@ -22,4 +22,14 @@ std::optional<PotentialKind> parsePotential(const std::string& word) {
   return std::nullopt;
 }
 
+std::string toString(PipelinePreset pipeline) {
+  return pipeline == PipelinePreset::Paper ? "paper" : "default";
+}
+
+std::optional<PipelinePreset> parsePipeline(const std::string& word) {
+  if (word == "default") return PipelinePreset::Default;
+  if (word == "paper") return PipelinePreset::Paper;
+  return std::nullopt;
+}
+
 }  // namespace varplan

@@ -10,18 +10,24 @@ namespace {
 
 constexpr int kSmoothRounds = 8;  // continuation: the penalty weight grows 10^7-fold at most
 
-VariationalSettings variationalSettings(const Problem& problem, const RobotModel& robot) {
+/** The relaxation's settings for a path: the problem's, with what it leaves unset derived
+ *  (potentialConstants, meshPointsFor), recorded in the result's parameters. */
+VariationalSettings variationalSettings(const Problem& problem, const RobotModel& robot, const Path& path,
+                                        PlanResult& result) {
   const VariationalOptions& v = problem.variational;
+  const PotentialConstants constants = potentialConstants(problem, robot, path.front(), path.back());
   VariationalSettings settings;
   settings.potential = v.potential;
-  settings.c1 = v.c1;
-  settings.c2 = v.c2;
-  settings.d0 = v.d0.value_or(defaultD0(robot));
+  settings.c1 = constants.c1;
+  settings.c2 = constants.c2;
+  settings.d0 = constants.d0;
   settings.weights = v.weights.empty()
                          ? Eigen::VectorXd::Ones(robot.dof())
                          : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.weights.data(), robot.dof()));
   settings.formulation = v.formulation;
-  settings.mesh_points = v.mesh_points;
+  settings.mesh_points = meshPointsFor(problem, robot, path);
+  settings.clearance = effectiveClearance(problem, robot);
+  result.parameters["variational.mesh_points"] = static_cast<std::int64_t>(settings.mesh_points);
   return settings;
 }
 
@@ -63,15 +69,15 @@ void optimizeStage(const Problem& problem, const PluginRegistry& registry, const
   const PathSummary input = result.shortened ? *result.shortened : *result.seed;
   const auto start = std::chrono::steady_clock::now();
   const OptimizationOutcome outcome =
-      optimizePath(*scene.checker, seed_path, variationalSettings(problem, *scene.robot), *solver,
-                   resolved.solver_parameters, relaxationOptions(problem, options));
+      optimizePath(*scene.checker, seed_path, variationalSettings(problem, *scene.robot, seed_path, result),
+                   *solver, resolved.solver_parameters, relaxationOptions(problem, options));
   const double seconds = secondsSince(start);
   OptimizationSummary& optimized = result.optimized;
   optimized.ran = true;
-  optimized.iterations = outcome.solver.iterations;
+  optimized.iterations = outcome.solver.iterations + outcome.push_out_iterations;
   optimized.converged = outcome.solver.stopped_by == BvpStop::Converged;
   optimized.stopped_by = toString(outcome.solver.stopped_by);
-  const bool moved = outcome.solver.iterations > 0;
+  const bool moved = optimized.iterations > 0;
   const bool certified = moved && scene.checker->pathFree(outcome.path);
   if (certified) optimized.path = summarise(problem, scene, outcome.path, seconds);
   const bool improved = certified && isImprovement(optimized.path, input);
@@ -96,9 +102,9 @@ void smoothStage(const Problem& problem, const PluginRegistry& registry, const R
   std::unique_ptr<BvpSolver> solver = registry.createBvpSolver(problem.plugins.solver);
   report(options, "optimiser: smooth penalty with " + problem.plugins.solver);
   const auto start = std::chrono::steady_clock::now();
-  const GuessOutcome outcome =
-      optimizeFromGuess(*scene.checker, guess, variationalSettings(problem, *scene.robot), *solver,
-                        resolved.solver_parameters, relaxationOptions(problem, options), kSmoothRounds);
+  const GuessOutcome outcome = optimizeFromGuess(
+      *scene.checker, guess, variationalSettings(problem, *scene.robot, guess, result), *solver,
+      resolved.solver_parameters, relaxationOptions(problem, options), kSmoothRounds);
   OptimizationSummary& optimized = result.optimized;
   optimized.ran = true;
   optimized.iterations = outcome.iterations;

@@ -52,20 +52,25 @@ void recordParameters(const Problem& problem, const std::string& prefix, const P
   }
 }
 
-void recordCommonParameters(const Problem& problem, const RobotModel& robot, PlanResult& result) {
+void recordCommonParameters(const Problem& problem, const RobotModel& robot, const Configuration& start,
+                            const Configuration& goal, PlanResult& result) {
   const VariationalOptions& v = problem.variational;
+  const PotentialConstants constants = potentialConstants(problem, robot, start, goal);
   auto& p = result.parameters;
+  p["pipeline"] = toString(problem.pipeline);
   p["padding"] = problem.padding;
+  p["clearance"] = effectiveClearance(problem, robot);
   p["seed_planner.rng_seed"] = static_cast<std::int64_t>(problem.rng_seed);
   p["seed_planner.time_limit"] = problem.time_limit;
   p["variational.formulation"] = toString(v.formulation);
   p["variational.potential"] = toString(v.potential);
-  p["variational.c1"] = v.c1;
-  p["variational.c2"] = v.c2;
-  p["variational.d0"] = v.d0.value_or(defaultD0(robot));
+  p["variational.c1"] = constants.c1;
+  p["variational.c2"] = constants.c2;
+  p["variational.d0"] = constants.d0;
   p["variational.max_iterations"] = static_cast<std::int64_t>(v.max_iterations);
   p["variational.tolerance"] = v.tolerance;
-  p["variational.mesh_points"] = static_cast<std::int64_t>(v.mesh_points);
+  // Derived from the path the relaxation starts from, so optimizeStage records it again.
+  p["variational.mesh_points"] = static_cast<std::int64_t>(v.mesh_points.value_or(0));
   p["variational.weights"] =
       v.weights.empty() ? std::vector<double>(static_cast<std::size_t>(robot.dof()), 1.0) : v.weights;
 }

@@ -18,10 +18,27 @@ PathSummary summarise(const Problem& problem, const Scene& scene, const Path& in
  *  for planar robots). */
 double defaultD0(const RobotModel& robot);
 
+/** The clearance the path should keep (world units): the problem's `clearance`, else 0.02 m
+ *  for spatial robots and 2 % of a planar chain's reach; 0 in the paper pipeline. */
+double effectiveClearance(const Problem& problem, const RobotModel& robot);
+struct PotentialConstants {
+  double c1 = 0.0;
+  double c2 = 1.0;
+  double d0 = 0.0;
+};
+/** c1, c2, d0 of eq. (6): the problem's where given; in the default pipeline d0 = clearance and
+ *  c1 = the straight segment's kinetic energy; else the paper's constants. */
+PotentialConstants potentialConstants(const Problem& problem, const RobotModel& robot,
+                                      const Configuration& start, const Configuration& goal);
+/** The relaxation's mesh size for a path: the problem's, else (default pipeline) about one
+ *  point per clearance of body motion, 16 to 80; 0 (the path's own points) in the paper's. */
+int meshPointsFor(const Problem& problem, const RobotModel& robot, const Path& path);
+
 /** Records the effective parameters in the result, in the problem's units. */
 void recordParameters(const Problem& problem, const std::string& prefix, const ParameterSet& set,
                       PlanResult& result);
-void recordCommonParameters(const Problem& problem, const RobotModel& robot, PlanResult& result);
+void recordCommonParameters(const Problem& problem, const RobotModel& robot, const Configuration& start,
+                            const Configuration& goal, PlanResult& result);
 
 /** The optimisation stages: they fill result.optimized, result.path, status and message. */
 void optimizeStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,

@@ -50,7 +50,9 @@ Scene sceneStage(const Problem& problem, const PluginRegistry& registry, PlanRes
                      "variational.weights has " + std::to_string(problem.variational.weights.size()) +
                          " entries but the robot has " + std::to_string(result.dof) + " joints");
   }
-  detail::recordCommonParameters(problem, *scene.robot, result);
+  detail::recordCommonParameters(problem, *scene.robot,
+                                 toInternal(problem, *scene.robot, problem.start, "start"),
+                                 toInternal(problem, *scene.robot, problem.goal, "goal"), result);
   const CheckReport check = checkEndpoints(problem, scene);
   if (!check.ok())
     throw InputError(locate(problem, check.failedKey()), check.problemDescription(*scene.backend));
@@ -107,7 +109,7 @@ void shortenStage(const Problem& problem, const PluginRegistry& registry, const 
                                  resolved.shortener_parameters,
                                  problem.rng_seed,
                                  Termination(0.0, options.cancel),
-                                 0.0};
+                                 detail::effectiveClearance(problem, *scene.robot)};
   ShortenerResult shortened = shortener->shorten(request);
   result.shortened = detail::summarise(problem, scene, shortened.path, secondsSince(start));
   result.shortener_message = shortened.message;
@@ -128,6 +130,33 @@ void returnUnoptimized(const Problem& problem, const Scene& scene, const Path& p
   result.status = PlanStatus::Success;
 }
 
+/** Where the returned path comes closer than the clearance: runs of consecutive points. */
+void reportClearance(const Problem& problem, const Scene& scene, PlanResult& result) {
+  result.clearance = detail::effectiveClearance(problem, *scene.robot);
+  if (result.status != PlanStatus::Success || !(result.clearance > 0.0)) return;
+  const Path internal = toInternalPath(problem, *scene.robot, result.path);
+  for (std::size_t k = 0; k < internal.size(); ++k) {
+    const double d = scene.backend->distance(internal[k], false).distance;
+    if (d >= result.clearance) continue;
+    const bool extends = !result.below_clearance.empty() && result.below_clearance.back().last_point + 1 == k;
+    if (!extends) result.below_clearance.push_back({k, k, d});
+    ClearanceShortfall& run = result.below_clearance.back();
+    run.last_point = k;
+    run.min_distance = std::min(run.min_distance, d);
+  }
+}
+
+/** Shortens, then optimises (or returns the path as it is), from a certified seed. */
+void improveStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
+                  const Scene& scene, const PlanOptions& options, PlanResult& result, Path& seed) {
+  shortenStage(problem, registry, resolved, scene, options, result, seed);
+  if (optimizes(problem)) {
+    detail::optimizeStage(problem, registry, resolved, scene, seed, options, result);
+  } else {
+    returnUnoptimized(problem, scene, seed, options, result);
+  }
+}
+
 }  // namespace
 
 PlanResult plan(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options) {
@@ -140,19 +169,13 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
   // The smooth penalty starts from any guess within the limits, colliding or not.
   if (problem.variational.potential == PotentialKind::Smooth && optimizes(problem) && within_limits) {
     detail::smoothStage(problem, registry, resolved, scene, seed, options, result);
-    return result;
-  }
-  if (!(result.seed->min_distance > 0.0) || !within_limits) {  // every other stage needs a certified seed
+  } else if (!(result.seed->min_distance > 0.0) || !within_limits) {  // the rest needs a certified seed
     result.status = PlanStatus::NoSeed;
     result.message = "seed planner " + problem.plugins.seed + " returned a path that is not certified free";
-    return result;
-  }
-  shortenStage(problem, registry, resolved, scene, options, result, seed);
-  if (optimizes(problem)) {
-    detail::optimizeStage(problem, registry, resolved, scene, seed, options, result);
   } else {
-    returnUnoptimized(problem, scene, seed, options, result);
+    improveStage(problem, registry, resolved, scene, options, result, seed);
   }
+  reportClearance(problem, scene, result);
   return result;
 }
 

@@ -46,6 +46,23 @@ fs::path relativeTo(const fs::path& folder, const std::string& value) {
   return path.is_absolute() ? path : folder / path;
 }
 
+/** `pipeline` and `clearance`: read before the plugins, whose defaults the pipeline sets. */
+void readPipeline(const detail::Fields& doc, Problem& problem) {
+  const std::string word = doc.string("pipeline", toString(problem.pipeline));
+  const std::optional<PipelinePreset> preset = parsePipeline(word);
+  if (!preset) doc.fail("pipeline", "must be 'default' or 'paper', got '" + word + "'");
+  problem.pipeline = *preset;
+  if (problem.pipeline == PipelinePreset::Paper) {
+    problem.plugins.seed = "sbl";  // the paper's pipeline: SBL seed, no shortener, its constants
+    problem.plugins.shortener = "none";
+  }
+  if (doc.has("clearance")) {
+    problem.clearance = doc.number("clearance");
+    if (!(*problem.clearance >= 0.0) || !std::isfinite(*problem.clearance))
+      doc.fail("clearance", "must be a finite length >= 0 (world units)");
+  }
+}
+
 void readPlugins(const detail::Fields& doc, Problem& problem) {
   if (!doc.has("plugins")) return;
   const detail::Fields plugins = doc.map("plugins");
@@ -104,7 +121,7 @@ void readVariational(const detail::Fields& doc, VariationalOptions& options) {
     if (!(value > 0.0)) v.fail(key, "must be positive");
     return value;
   };
-  options.c1 = positive("c1", options.c1);
+  if (v.has("c1")) options.c1 = positive("c1", 1.0);
   options.c2 = positive("c2", options.c2);
   if (v.has("d0")) options.d0 = positive("d0", 1.0);
   options.max_iterations = static_cast<int>(v.integer("max_iterations", options.max_iterations));
@@ -116,8 +133,11 @@ void readVariational(const detail::Fields& doc, VariationalOptions& options) {
       if (!(w > 0.0)) v.fail("weights", "every weight must be positive");
     }
   }
-  options.mesh_points = static_cast<int>(v.integer("mesh_points", options.mesh_points));
-  if (options.mesh_points != 0 && options.mesh_points < 3) v.fail("mesh_points", "must be 0 or at least 3");
+  if (v.has("mesh_points")) {
+    options.mesh_points = static_cast<int>(v.integer("mesh_points", 0));
+    if (*options.mesh_points != 0 && *options.mesh_points < 3)
+      v.fail("mesh_points", "must be 0 or at least 3");
+  }
   const std::string formulation = v.string("formulation", toString(options.formulation));
   if (auto parsed = parseFormulation(formulation)) {
     options.formulation = *parsed;
@@ -213,8 +233,8 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   }
   const detail::Fields doc(root, "", locator);
   doc.allowOnly({"format_version", "robot", "world", "angle_unit", "start", "goal", "padding", "srdf",
-                 "tip_link", "allowed_collisions", "plugins", "seed_planner", "bvp_solver", "path_shortener",
-                 "variational", "multi_start"});
+                 "tip_link", "allowed_collisions", "pipeline", "clearance", "plugins", "seed_planner",
+                 "bvp_solver", "path_shortener", "variational", "multi_start"});
   problem.format_version = static_cast<int>(doc.integer("format_version", kFormatVersion));
   if (problem.format_version != kFormatVersion) {
     doc.fail("format_version", "unsupported version " + std::to_string(problem.format_version) +
@@ -236,12 +256,16 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   if (problem.padding < 0.0) doc.fail("padding", "must be >= 0");
 
   for (const char* key : {"robot", "world", "start", "goal"}) problem.key_locations[key] = doc.where(key);
+  for (const char* key : {"pipeline", "clearance"}) {
+    if (doc.has(key)) problem.key_locations[key] = doc.where(key);
+  }
   if (doc.has("plugins")) {
     const detail::Fields plugins = doc.map("plugins");
     for (const char* key : {"robot", "collision", "seed", "solver", "shortener"}) {
       problem.key_locations[plugins.path(key)] = plugins.has(key) ? plugins.where(key) : doc.where("plugins");
     }
   }
+  readPipeline(doc, problem);
   readPlugins(doc, problem);
   readSeedPlanner(doc, problem);
   readPluginSections(doc, "bvp_solver", problem.bvp_solver_sections);

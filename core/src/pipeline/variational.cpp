@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "varplan/plugin/path_utils.h"
@@ -12,6 +13,61 @@ namespace {
 constexpr double kHessianStep = 1e-6;  // radians: central differences of the analytic gradient
 /** Below this |P'| and |P''| the obstacle term cannot move the solution: skip its Hessian. */
 constexpr double kNegligibleForce = 1e-12;
+
+constexpr int kPushOutRounds = 4;           // the penalty weight grows 1000-fold at most
+constexpr double kPushOutSatisfied = 0.95;  // of the clearance: close enough to stop pushing
+/** With a clearance to keep, iterates may come this share closer than the path they start
+ *  from: a path resting on its own floor cannot move at all (measured in docs/defaults.md). */
+constexpr double kFloorSlack = 0.1;
+
+/** Least distance over the interior mesh points (the ends are fixed, whatever they clear). */
+double interiorClearance(const PathChecker& checker, const Path& path) {
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k + 1 < path.size(); ++k)
+    least = std::min(least, checker.backend().distance(path[k], false).distance);
+  return least;
+}
+
+/** The smooth penalty's first weight: a penetration of one reach weighs like the path's
+ *  kinetic energy (L^2 / D, L the path length, D the largest sweep bound). */
+double firstPenaltyWeight(const PathChecker& checker, const Path& path) {
+  const Eigen::VectorXd sweep = checker.robot().sweepBounds();
+  const double length = std::max(pathLength(path), 1e-9);
+  const double reach = sweep.size() > 0 ? std::max(sweep.maxCoeff(), 1e-9) : 1.0;
+  return length * length / reach;
+}
+
+/** Moves the mesh points within the clearance outward (see optimizePath); every accepted
+ *  iterate is certified free above `floor`. Returns the pushed path. */
+Path pushOut(const PathChecker& checker, const Path& mesh_path, VariationalSettings settings,
+             BvpSolver& solver, const ParameterSet& solver_parameters, const BvpOptions& options,
+             double floor, int& iterations) {
+  settings.potential = PotentialKind::Smooth;
+  settings.smooth_margin = settings.clearance;
+  settings.free_iterates = true;
+  const double first_weight = firstPenaltyWeight(checker, mesh_path);
+  const Eigen::VectorXd mesh = uniformParameters(mesh_path.size());
+  Path current = mesh_path;
+  for (int round = 0; round < kPushOutRounds; ++round) {
+    if (interiorClearance(checker, current) >= kPushOutSatisfied * settings.clearance) break;
+    settings.smooth_weight = first_weight * std::pow(10.0, round);
+    const VariationalBvp problem(checker, settings, mesh, floor);
+    const BvpResult result = solver.solve(problem, problem.meshSolution(current), options, solver_parameters);
+    iterations += result.iterations;
+    if (result.iterations > 0) current = problem.pathOf(result.Z);
+    if (result.stopped_by == BvpStop::TimeLimit || result.stopped_by == BvpStop::Cancelled) break;
+  }
+  return current;
+}
+
+/** The relaxation's floor: min(path clearance, peak-force distance) less the certification
+ *  tolerance, and with a clearance to keep, less kFloorSlack of it. */
+double relaxationFloor(const PathChecker& checker, const Path& path, const VariationalSettings& settings) {
+  const double reference =
+      std::min(checker.pathDistance(path).lower_bound, peakForceDistance(settings.c2, settings.d0));
+  const double slack = settings.clearance > 0.0 ? kFloorSlack * reference : 0.0;
+  return std::max(0.0, reference - slack - PathChecker::kAbsTolerance);
+}
 
 }  // namespace
 
@@ -112,7 +168,7 @@ Path VariationalBvp::pathOf(const Eigen::MatrixXd& Z) const {
 }
 
 bool VariationalBvp::admissible(const Eigen::MatrixXd& Z) const {
-  if (settings_.potential == PotentialKind::Smooth) return Z.allFinite();
+  if (!settings_.free_iterates) return Z.allFinite();
   return checker_.pathFree(pathOf(Z), clearance_floor_);
 }
 
@@ -145,11 +201,15 @@ OptimizationOutcome optimizePath(const PathChecker& checker, const Path& seed,
   if (settings.mesh_points > 0 && static_cast<std::size_t>(settings.mesh_points) != seed.size()) {
     mesh_path = resamplePath(seed, static_cast<std::size_t>(settings.mesh_points));
   }
-  const double seed_clearance = checker.pathDistance(mesh_path).lower_bound;
-  const double floor = std::max(0.0, std::min(seed_clearance, peakForceDistance(settings.c2, settings.d0)) -
-                                         PathChecker::kAbsTolerance);
-  const VariationalBvp problem(checker, settings, uniformParameters(mesh_path.size()), floor);
   OptimizationOutcome outcome;
+  if (settings.clearance > 0.0) {
+    const double seed_floor =
+        std::max(0.0, checker.pathDistance(mesh_path).lower_bound - PathChecker::kAbsTolerance);
+    mesh_path = pushOut(checker, mesh_path, settings, solver, solver_parameters, options, seed_floor,
+                        outcome.push_out_iterations);
+  }
+  const VariationalBvp problem(checker, settings, uniformParameters(mesh_path.size()),
+                               relaxationFloor(checker, mesh_path, settings));
   if (record_history) {
     auto user = options.on_iterate;
     options.on_iterate = [&outcome, &problem, user](int iteration, const Eigen::MatrixXd& Z) {
@@ -180,9 +240,8 @@ GuessOutcome optimizeFromGuess(const PathChecker& checker, const Path& guess, Va
   }
   settings.potential = PotentialKind::Smooth;
   settings.smooth_margin = std::max(settings.d0, largest_step);
-  const double length = std::max(pathLength(mesh_path), 1e-9);
-  const double reach = sweep.size() > 0 ? std::max(sweep.maxCoeff(), 1e-9) : 1.0;
-  const double first_weight = length * length / reach;
+  settings.free_iterates = false;
+  const double first_weight = firstPenaltyWeight(checker, mesh_path);
 
   GuessOutcome outcome;
   outcome.margin = settings.smooth_margin;

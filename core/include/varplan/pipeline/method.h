@@ -13,10 +13,17 @@ enum class Formulation { Paper, Penalty };
 /** \brief paper: P = c1 exp(-c2 (d/d0)^2); smooth: a C1 penalty growing with penetration depth. */
 enum class PotentialKind { Paper, Smooth };
 
-/** \brief The problem file's words: "paper", "penalty"; "paper", "smooth". */
+/** \brief The top-level `pipeline` key: `default` (OMPL RRTConnect seed, shortcut shortener,
+ *  relaxation with a potential derived from the clearance) or `paper` (SBL seed, no shortener,
+ *  the paper's constants). Single keys override either. */
+enum class PipelinePreset { Default, Paper };
+
+/** \brief The problem file's words: "paper", "penalty"; "paper", "smooth"; "default", "paper". */
 std::string toString(Formulation formulation);
 std::string toString(PotentialKind potential);
 std::optional<Formulation> parseFormulation(const std::string& word);
 std::optional<PotentialKind> parsePotential(const std::string& word);
+std::string toString(PipelinePreset pipeline);
+std::optional<PipelinePreset> parsePipeline(const std::string& word);
 
 }  // namespace varplan

@@ -104,6 +104,13 @@ struct OptimizationSummary {
   double margin = 0.0;         ///< the smooth penalty's margin (world units)
 };
 
+/** \brief A run of consecutive points of the returned path closer than the clearance. */
+struct ClearanceShortfall {
+  std::size_t first_point = 0;
+  std::size_t last_point = 0;
+  double min_distance = 0.0;  ///< the least point distance in the run (world units)
+};
+
 struct PlanResult {
   PlanStatus status = PlanStatus::InternalError;
   std::string message;
@@ -119,6 +126,8 @@ struct PlanResult {
   Path seed_path;                                    ///< problem units; first/last exactly start/goal
   Path path;                                         ///< the returned path, problem units
   std::map<std::string, ParameterValue> parameters;  ///< every effective parameter
+  double clearance = 0.0;                            ///< the clearance the path was to keep
+  std::vector<ClearanceShortfall> below_clearance;   ///< where the returned path could not
 };
 
 struct PlanOptions {

@@ -22,20 +22,26 @@ inline constexpr int kFormatVersion = 1;
 struct PluginSelection {
   std::string robot;
   std::string collision;
-  std::string seed = "sbl";
-  std::string solver = "kinsol";   ///< "none": return the seed, optimise nothing
-  std::string shortener = "none";  ///< between seed and solver; "none": no shortening
+  std::string seed = "ompl";           ///< the default pipeline's (OMPL RRTConnect); paper: "sbl"
+  std::string solver = "kinsol";       ///< "none": return the seed, optimise nothing
+  std::string shortener = "shortcut";  ///< between seed and solver; "none": no shortening (paper)
 };
 
 /** \brief Parameters of the variational optimisation (contract section `variational`). */
 struct VariationalOptions {
-  double c1 = 1.0e30;        ///< paper value (Section 3)
-  double c2 = 1.0;           ///< paper value
-  std::optional<double> d0;  ///< unset: 0.1 for planar robots (paper, cm), 0.001 for URDF (m)
+  /** Unset: derived from the clearance in the default pipeline (potentialConstants()), the
+   *  paper's 1e30 in the paper pipeline. */
+  std::optional<double> c1;
+  double c2 = 1.0;  ///< paper value
+  /** Unset: the clearance in the default pipeline; the paper's 0.1 (cm) for planar robots and
+   *  0.001 (m) for URDF robots in the paper pipeline. */
+  std::optional<double> d0;
   int max_iterations = 100;
   double tolerance = 1.0e-6;
   std::vector<double> weights;  ///< diagonal of W; empty: identity
-  int mesh_points = 0;          ///< 0: keep the seed's milestones
+  /** 0: keep the seed's milestones; unset: derived from the path and the clearance in the
+   *  default pipeline (meshPointsFor()), 0 in the paper pipeline. */
+  std::optional<int> mesh_points;
   /** penalty (W q'' = +dP/dq) is the default: measured shorter or as short with more clearance
    *  than paper on the bundled cases (docs/variational.md). */
   Formulation formulation = Formulation::Penalty;
@@ -72,6 +78,10 @@ struct Problem {
   std::vector<double> start;  ///< verbatim, in angle_unit (metres for prismatic joints)
   std::vector<double> goal;
   double padding = 0.0;
+  PipelinePreset pipeline = PipelinePreset::Default;
+  /** World units; the distance the path should keep wherever free space allows (a target,
+   *  never a reason to fail). Unset: defaultClearance() (0 in the paper pipeline). */
+  std::optional<double> clearance;
   PluginSelection plugins;
   std::uint64_t rng_seed = 1;
   double time_limit = 30.0;  ///< seconds, for seed planners

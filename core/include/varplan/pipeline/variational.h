@@ -41,6 +41,11 @@ struct VariationalSettings {
   Eigen::VectorXd weights;     ///< diagonal of W (size dof)
   Formulation formulation = Formulation::Paper;
   int mesh_points = 0;  ///< 0: the seed's points
+  /** World units: optimizePath() first pushes the points within it outward (0: no push-out). */
+  double clearance = 0.0;
+  /** Iterates must stay certified free above the floor; false lets the smooth penalty start
+   *  from a colliding guess (optimizeFromGuess). */
+  bool free_iterates = true;
 };
 
 /** \brief d at which the repulsion |P'(d)| of eq. (6) is largest: d0 / sqrt(2 c2). Closer to
@@ -63,8 +68,9 @@ class VariationalBvp final : public BoundaryValueProblem {
   Eigen::MatrixXd rhsJacobian(const Eigen::VectorXd& z) const override;
   std::vector<int> fixedAtStart() const override;
   std::vector<int> fixedAtEnd() const override;
-  /** Paper potential: the whole continuous path within the limits and above the floor.
-   *  Smooth penalty: any path (it starts in collision); limits are kept by project(). */
+  /** With free_iterates, the whole continuous path within the limits and above the floor;
+   *  otherwise (a smooth penalty from a colliding guess) any finite path: project() keeps the
+   *  limits. */
   bool admissible(const Eigen::MatrixXd& Z) const override;
   /** \brief Clamps every configuration of Z to the joint limits (bounded steps). */
   void project(Eigen::MatrixXd& Z) const override;
@@ -95,13 +101,20 @@ class VariationalBvp final : public BoundaryValueProblem {
 
 /** \brief What optimizePath() did. */
 struct OptimizationOutcome {
-  Path path;                  ///< the optimised path (the seed's mesh when nothing was accepted)
-  BvpResult solver;           ///< iterations, why it stopped
-  std::vector<Path> history;  ///< the path after each accepted iteration (if requested)
+  Path path;                    ///< the optimised path (the seed's mesh when nothing was accepted)
+  BvpResult solver;             ///< iterations, why it stopped (of the relaxation on P)
+  int push_out_iterations = 0;  ///< accepted iterations of the push-out (settings.clearance)
+  std::vector<Path> history;    ///< the path after each accepted iteration (if requested)
 };
 
 /** \brief Relaxes a collision-free seed path with a BVP solver (Section 4). The seed is
  *  resampled to settings.mesh_points if set; its points spread uniformly over u in [0, 1].
+ *
+ *  With settings.clearance > 0 the path is first pushed out: the smooth penalty with that
+ *  margin, whose force does not fade at contact as eq. (6)'s does, minimised in rounds of
+ *  growing weight with every iterate certified free, until the mesh points keep the
+ *  clearance or stop moving. A seed that grazes an obstacle then no longer pins the
+ *  relaxation to the floor below.
  *
  *  Iterates must stay within the limits and keep a certified clearance above
  *  min(seed clearance, peakForceDistance()) less the certification tolerance. Below the

@@ -89,7 +89,9 @@ BvpResult relax(const BoundaryValueProblem& problem, const Eigen::MatrixXd& init
         admissibleStep(problem, layout, initial, state.x, *proposal.x, result);
     if (!candidate) {
       result.stopped_by = BvpStop::NoProgress;
-      result.message = "every shortened step was refused (it would collide)";
+      result.message =
+          "stopped: every shortened step was refused (it would come closer to an obstacle than the "
+          "relaxation allows)";
       return result;
     }
     const Eigen::VectorXd next = layout.pack(*candidate);
