@@ -50,6 +50,8 @@ def main():
     p.add_argument("--set", action="append", default=[])
     p.add_argument("--rows")
     p.add_argument("--from-rows", nargs="*")
+    p.add_argument("--absolute", action="store_true",
+                   help="also the medians of length, least distance and wall time per pipeline")
     args = p.parse_args()
     if args.from_rows:
         rows = read_rows(*args.from_rows)
@@ -69,6 +71,19 @@ def main():
             if runs:
                 print(f"| {pipeline} | {band} | {runs} | {solved} | {ref} | {median(length)} "
                       f"| {median(distance)} | {median(wall)} |")
+    if args.absolute:
+        print_absolute(rows, pipelines + [args.reference])
+
+
+def print_absolute(rows, pipelines):
+    print("\nMedians over each pipeline's own successful runs\n")
+    print("| pipeline | solved | length (angle_unit) | least distance | wall (s) |")
+    print("|---|---|---|---|---|")
+    for pipeline in pipelines:
+        mine = [r for r in rows if r["pipeline"] == pipeline]
+        ok = [r for r in mine if r["status"] == "success"]
+        print(f"| {pipeline} | {len(ok)}/{len(mine)} | {median([r['path_length'] for r in ok])} "
+              f"| {median([r['least_distance'] for r in ok], 4)} | {median([r['wall_s'] for r in ok])} |")
 
 
 if __name__ == "__main__":

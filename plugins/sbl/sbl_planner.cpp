@@ -50,6 +50,7 @@ class Search {
         rng_(request.rng_seed),
         rho_(request.parameters.getDouble("rho")),
         max_milestones_(request.parameters.getInt("max_milestones")),
+        cell_bridges_(request.parameters.getString("connect") == "rho_or_cell"),
         widest_joints_(projectionJoints(robot_)),
         grids_{DensityGrid(widest_joints_, rho_), DensityGrid(widest_joints_, rho_)} {}
 
@@ -132,7 +133,8 @@ class Search {
   }
 
   /** The other tree's milestone to bridge a new milestone to, or -1: the nearest if within
-   *  rho (the paper's rule), else the nearest of those that share its density-grid cell.
+   *  rho (the paper's rule), else (connect: rho_or_cell) the nearest of those that share its
+   *  density-grid cell.
    *  In many joints two trees rarely come within rho in every joint at once; sharing a cell
    *  of the projection, as OMPL's SBL connects, happens often, and the lazy check refutes a
    *  bad bridge at the cost of a few distance queries (docs/sbl.md). */
@@ -140,6 +142,7 @@ class Search {
     const Configuration& q = nodes_[fresh].q;
     const auto [nearest_other, gap] = nearest(q, 1 - nodes_[fresh].tree);
     if (gap < rho_) return nearest_other;
+    if (!cell_bridges_) return -1;
     int best = -1;
     double best_gap = std::numeric_limits<double>::infinity();
     for (int k : grids_[1 - nodes_[fresh].tree].cellOf(q)) {
@@ -293,6 +296,7 @@ class Search {
   std::mt19937_64 rng_;
   double rho_;
   std::int64_t max_milestones_;
+  bool cell_bridges_;  ///< also bridge through a shared grid cell (connect: rho_or_cell)
   std::vector<int> widest_joints_;  ///< the paper's projection: the two joints that sweep the most
   DensityGrid grids_[2];
   std::vector<Milestone> nodes_;
@@ -311,7 +315,11 @@ std::vector<ParameterSpec> sblParameters() {
               .atMost(10000000),
           ParameterSpec{"rho", kDefaultRho, "distance threshold (max norm over joints), in angle_unit",
                         ParameterUnit::Angle}
-              .greaterThan(0.0)};
+              .greaterThan(0.0),
+          ParameterSpec{"connect", std::string("rho_or_cell"),
+                        "bridge to the other tree's nearest milestone if within rho (rho: the paper's "
+                        "rule), else also to the nearest sharing the new milestone's grid cell"}
+              .oneOf({"rho", "rho_or_cell"})};
 }
 
 std::vector<int> projectionJoints(const RobotModel& robot) {

@@ -99,7 +99,7 @@ TEST_P(PaperReproduction, KeepsItsMeasuredQuality) {
   const Problem problem =
       loadProblem(std::string(VARPLAN_PROBLEMS_DIR "/planar/") + GetParam().file,
                   {"pipeline=paper", "seed_planner.sbl.rho=30", "seed_planner.sbl.max_milestones=20000",
-                   "variational.mesh_points=200"});
+                   "seed_planner.sbl.connect=rho", "variational.mesh_points=200"});
   const PlanResult result = plan(problem, registry);
   ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
   ASSERT_TRUE(result.optimized.ran);

@@ -41,7 +41,10 @@ TEST(SmoothPenalty, OnlyItPlansFromTheCollidingStraightSegment) {
   const Problem paper = loadProblem(file, {"plugins.seed=straight_line"});
   EXPECT_EQ(plan(paper, registry()).status, PlanStatus::NoSeed);  // the segment collides
 
-  const Problem smooth = loadProblem(file, {"plugins.seed=straight_line", "variational.potential=smooth"});
+  // 200 mesh points, as the file had before it left its settings to the defaults: the smooth
+  // penalty needs points no farther apart than its margin.
+  const Problem smooth = loadProblem(
+      file, {"plugins.seed=straight_line", "variational.potential=smooth", "variational.mesh_points=200"});
   const PlanResult result = plan(smooth, registry());
   ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
   EXPECT_LT(result.seed->min_distance, 0.0);  // the guess did collide

@@ -18,8 +18,7 @@ namespace fs = std::filesystem;
 
 struct BenchArguments {
   std::vector<std::string> problems;
-  std::string pipelines =
-      "sbl+variational,ompl:RRTConnect+simplifyMax,ompl:RRTConnect+variational,straight+smooth";
+  std::string pipelines = "default,paper,ompl:RRTConnect+simplifyMax,straight+smooth";
   std::vector<std::string> custom;  ///< NAME=key=value;key=value
   int seeds = 5;
   std::string backend;        ///< one collision backend for every run and the audit; empty: each problem's

@@ -16,7 +16,7 @@ const std::map<std::string, std::vector<std::string>>& builtinPipelines() {
       {"sbl", {"plugins.seed=sbl", "plugins.solver=none", "plugins.shortener=none"}},
       {"straight+smooth",
        {"plugins.seed=straight_line", "plugins.solver=kinsol", "variational.potential=smooth",
-        "plugins.shortener=none"}},
+        "plugins.shortener=none", "variational.mesh_points=200"}},
       {"ompl:RRTConnect",
        {"plugins.seed=ompl", "seed_planner.ompl.planner=RRTConnect", "plugins.solver=none",
         "plugins.shortener=none"}},

@@ -12,7 +12,7 @@ constexpr double kSpatialClearance = 0.02;      // metres: the issue's 2 cm for 
 constexpr double kPlanarClearanceShare = 0.02;  // of a planar chain's reach: the same 2 %
 constexpr double kPaperC1 = 1.0e30;             // the paper's c1 (Section 3)
 constexpr int kFewestMeshPoints = 16;
-constexpr int kMostMeshPoints = 80;
+constexpr int kMostMeshPoints = 40;  // measured on the tune half: 80 gave 9 % shorter paths at 1.7x the time
 
 }  // namespace
 

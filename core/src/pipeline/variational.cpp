@@ -16,6 +16,7 @@ constexpr double kNegligibleForce = 1e-12;
 
 constexpr int kPushOutRounds = 4;           // the penalty weight grows 1000-fold at most
 constexpr double kPushOutSatisfied = 0.95;  // of the clearance: close enough to stop pushing
+constexpr int kPushOutIterations = 25;      // per round: continuation needs no round converged
 /** With a clearance to keep, iterates may come this share closer than the path they start
  *  from: a path resting on its own floor cannot move at all (measured in docs/defaults.md). */
 constexpr double kFloorSlack = 0.1;
@@ -48,11 +49,14 @@ Path pushOut(const PathChecker& checker, const Path& mesh_path, VariationalSetti
   const double first_weight = firstPenaltyWeight(checker, mesh_path);
   const Eigen::VectorXd mesh = uniformParameters(mesh_path.size());
   Path current = mesh_path;
+  BvpOptions round_options = options;
+  round_options.max_iterations = std::min(options.max_iterations, kPushOutIterations);
   for (int round = 0; round < kPushOutRounds; ++round) {
     if (interiorClearance(checker, current) >= kPushOutSatisfied * settings.clearance) break;
     settings.smooth_weight = first_weight * std::pow(10.0, round);
     const VariationalBvp problem(checker, settings, mesh, floor);
-    const BvpResult result = solver.solve(problem, problem.meshSolution(current), options, solver_parameters);
+    const BvpResult result =
+        solver.solve(problem, problem.meshSolution(current), round_options, solver_parameters);
     iterations += result.iterations;
     if (result.iterations > 0) current = problem.pathOf(result.Z);
     if (result.stopped_by == BvpStop::TimeLimit || result.stopped_by == BvpStop::Cancelled) break;
