@@ -296,7 +296,7 @@ class Search {
   std::mt19937_64 rng_;
   double rho_;
   std::int64_t max_milestones_;
-  bool cell_bridges_;  ///< also bridge through a shared grid cell (connect: rho_or_cell)
+  bool cell_bridges_;               ///< also bridge through a shared grid cell (connect: rho_or_cell)
   std::vector<int> widest_joints_;  ///< the paper's projection: the two joints that sweep the most
   DensityGrid grids_[2];
   std::vector<Milestone> nodes_;
