@@ -118,3 +118,31 @@ INSTANTIATE_TEST_SUITE_P(Pinned, PaperReproduction,
 
 }  // namespace
 }  // namespace varplan::test
+
+namespace varplan::test {
+namespace {
+
+/** SBL's shared-cell bridges (connect: rho_or_cell) against the paper's rule alone, on a
+ *  generated 10-joint problem with a 5000-milestone budget: the trees never come within rho
+ *  in all ten joints, while bridges through a shared grid cell join them. */
+TEST(SblConnection, SharedCellBridgesSolveWhatThePapersRuleAloneDoesNot) {
+  PluginRegistry registry;
+  registry.loadFrom(PluginRegistry::defaultSearchPath());
+  const std::string file = VARPLAN_PROBLEMS_DIR "/benchmark/planar/problems/p000.yaml";
+  auto seedOnly = [&](const std::string& connect) {
+    return plan(
+        loadProblem(file, {"plugins.seed=sbl", "plugins.shortener=none", "plugins.solver=none",
+                           "seed_planner.sbl.max_milestones=5000", "seed_planner.sbl.connect=" + connect}),
+        registry);
+  };
+  const PlanResult paper = seedOnly("rho");
+  EXPECT_EQ(paper.status, PlanStatus::NoSeed);
+  EXPECT_EQ(paper.seed_milestones, 5000u);
+  const PlanResult cells = seedOnly("rho_or_cell");
+  ASSERT_EQ(cells.status, PlanStatus::Success) << cells.message;
+  EXPECT_GT(cells.seed->min_distance, 0.0);
+  EXPECT_LT(cells.seed_milestones, 5000u);
+}
+
+}  // namespace
+}  // namespace varplan::test
