@@ -63,6 +63,22 @@ TEST(CliJson, PlanWritesTheContractFields) {
   EXPECT_TRUE(json["clearance"]["below"].empty());
 }
 
+TEST(CliJson, PlacesBelowTheClearanceAreReportedAndAreNoFailure) {
+  // 100 world units is more than any point of the open field clears: one run, every point.
+  const CliRun run_result = runCli({"plan", kExample, "--quiet", "--set", "clearance=100"});
+  ASSERT_EQ(run_result.code, 0) << run_result.err;
+  const auto json = nlohmann::json::parse(run_result.out);
+  EXPECT_EQ(json["status"], "success");
+  EXPECT_EQ(json["clearance"]["target"], 100.0);
+  ASSERT_EQ(json["clearance"]["below"].size(), 1u);
+  const auto& run = json["clearance"]["below"][0];
+  EXPECT_EQ(run["from_point"], 0);
+  EXPECT_EQ(run["to_point"].get<std::size_t>(), json["path"].size() - 1);
+  // The run's least point distance is no less than the certified least distance of the path.
+  EXPECT_GE(run["min_distance"].get<double>(), json["clearance"]["min_distance"].get<double>() - 1e-9);
+  EXPECT_LT(run["min_distance"].get<double>(), 100.0);
+}
+
 TEST(CliJson, ThePaperPipelineKeepsThePapersConstants) {
   const CliRun run_result = runCli({"plan", kExample, "--quiet", "--set", "pipeline=paper"});
   ASSERT_EQ(run_result.code, 0) << run_result.err;
