@@ -3,7 +3,7 @@
 # `varplan bench` run of the default pipeline and ompl:RRTConnect+simplifyMax (1 seed, the
 # defaults, every path audited) on the report half of the generated planar set
 # (p060-p119) and on every staged MotionBenchMaker Panda and UR5 problem (bullet), then
-# tools/versus-ompl.py's tables. Usage: bash tools/report-versus-ompl.sh [OUT] (build/report)
+# tools/versus-ompl.py's and tools/clearance-report.py's tables. Usage: bash tools/report-versus-ompl.sh [OUT] (build/report)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-build/report}
@@ -30,9 +30,13 @@ $varplan bench "${planar[@]}" --seeds 1 --quiet --pipelines $pipelines \
 $varplan bench "${spatial[@]}" --seeds 1 --quiet --backend bullet --pipelines $pipelines \
   --rows "$out/mbm_rows.jsonl" --summary "$out/mbm_summary.md" > /dev/null
 echo "## Planar, report half (p060-p119)"
-/usr/bin/python3 tools/versus-ompl.py --from-rows "$out/planar_rows.jsonl"
+/usr/bin/python3 tools/versus-ompl.py --from-rows "$out/planar_rows.jsonl" --absolute
+echo; echo "Clearance kept where free space allows (least distance over min(target, start, goal clearance))"; echo
+/usr/bin/python3 tools/clearance-report.py "$out/planar_rows.jsonl"
 for robot in panda ur5; do
   grep "_${robot}_" "$out/mbm_rows.jsonl" > "$out/${robot}_rows.jsonl" || true
   echo; echo "## MotionBenchMaker $robot (staged problems, bullet)"
   /usr/bin/python3 tools/versus-ompl.py --from-rows "$out/${robot}_rows.jsonl" --absolute
+  echo; echo "Clearance kept where free space allows"; echo
+  /usr/bin/python3 tools/clearance-report.py "$out/${robot}_rows.jsonl" --backend bullet
 done
