@@ -53,6 +53,7 @@ Scene sceneStage(const Problem& problem, const PluginRegistry& registry, PlanRes
   detail::recordCommonParameters(problem, *scene.robot,
                                  toInternal(problem, *scene.robot, problem.start, "start"),
                                  toInternal(problem, *scene.robot, problem.goal, "goal"), result);
+  result.clearance = detail::effectiveClearance(problem, *scene.robot);
   const CheckReport check = checkEndpoints(problem, scene);
   if (!check.ok())
     throw InputError(locate(problem, check.failedKey()), check.problemDescription(*scene.backend));
@@ -132,7 +133,6 @@ void returnUnoptimized(const Problem& problem, const Scene& scene, const Path& p
 
 /** Where the returned path comes closer than the clearance: runs of consecutive points. */
 void reportClearance(const Problem& problem, const Scene& scene, PlanResult& result) {
-  result.clearance = detail::effectiveClearance(problem, *scene.robot);
   if (result.status != PlanStatus::Success || !(result.clearance > 0.0)) return;
   const Path internal = toInternalPath(problem, *scene.robot, result.path);
   for (std::size_t k = 0; k < internal.size(); ++k) {
