@@ -163,10 +163,14 @@ add_test(NAME bad_input.ompl.unknown_planner COMMAND ${expect} 2 "--set seed_pla
 
 # Spatial plans end to end, each path re-checked by the other 3D backend.
 set(e2e ${CMAKE_CURRENT_SOURCE_DIR}/cli/spatial_end_to_end.sh)
+# (RRTConnect, the default seed planner, takes about 3 s here in a release build and about 30 s
+# under the sanitizers: they get more than the problem's 30 s, as the tests below.)
 add_test(NAME spatial.seven_dof_shelf.fcl_checked_by_bullet
-  COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml fcl bullet)
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml fcl bullet
+          --set seed_planner.time_limit=600)
 add_test(NAME spatial.seven_dof_shelf.bullet_checked_by_fcl
-  COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml bullet fcl)
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml bullet fcl
+          --set seed_planner.time_limit=600)
 # (SBL takes 12 s here in a release build: sanitizers need more than the problem's 30 s.)
 add_test(NAME spatial.snake_16_window.bullet_checked_by_fcl
   COMMAND ${e2e} $<TARGET_FILE:varplan> ${PROJECT_SOURCE_DIR}/problems/spatial/snake_16_window.yaml bullet fcl
