@@ -60,7 +60,9 @@ int meshPointsFor(const Problem& problem, const RobotModel& robot, const Path& p
   double swept = 0.0;
   for (std::size_t k = 0; k + 1 < path.size(); ++k) swept += sweep.dot((path[k + 1] - path[k]).cwiseAbs());
   const double wanted = std::ceil(swept / clearance) + 1.0;
-  return static_cast<int>(std::clamp(wanted, double{kFewestMeshPoints}, double{kMostMeshPoints}));
+  const int points = static_cast<int>(std::clamp(wanted, double{kFewestMeshPoints}, double{kMostMeshPoints}));
+  // Never fewer than the path's own vertices: resampling to fewer would cut its corners.
+  return std::max(points, static_cast<int>(path.size()));
 }
 
 }  // namespace varplan::detail

@@ -31,7 +31,8 @@ struct PotentialConstants {
 PotentialConstants potentialConstants(const Problem& problem, const RobotModel& robot,
                                       const Configuration& start, const Configuration& goal);
 /** The relaxation's mesh size for a path: the problem's, else (default pipeline) about one
- *  point per clearance of body motion, 16 to 40; 0 (the path's own points) in the paper's. */
+ *  point per clearance of body motion, 16 to 40 and
+ *  no fewer than the path's vertices; 0 (the path's own points) in the paper's. */
 int meshPointsFor(const Problem& problem, const RobotModel& robot, const Path& path);
 
 /** Records the effective parameters in the result, in the problem's units. */
