@@ -7,16 +7,12 @@ joint-count band. The table of docs/benchmarks.md comes from it.
   tools/versus-ompl.py --from-rows ROWS.jsonl [--reference ompl:RRTConnect+simplifyMax]
   tools/versus-ompl.py PROBLEMS... [--pipelines default,...] [--seeds 1] [--rows ROWS.jsonl]
 """
-import argparse, os, statistics, sys
+import argparse, os, sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchrows import DEFAULT_VARPLAN, read_rows, run_bench
+from benchrows import DEFAULT_VARPLAN, median, read_rows, run_bench
 
 BANDS = [("2-5 joints", 2, 5), ("6-24 joints", 6, 24), ("all", 1, 10**6)]
-
-
-def median(values, digits=2):
-    return f"{statistics.median(values):.{digits}f}" if values else "-"
 
 
 def compare(rows, pipeline, reference, low, high):
@@ -69,8 +65,8 @@ def main():
         for band, low, high in BANDS:
             runs, solved, ref, length, distance, wall = compare(rows, pipeline, args.reference, low, high)
             if runs:
-                print(f"| {pipeline} | {band} | {runs} | {solved} | {ref} | {median(length)} "
-                      f"| {median(distance)} | {median(wall)} |")
+                print(f"| {pipeline} | {band} | {runs} | {solved} | {ref} | {median(length, 2)} "
+                      f"| {median(distance, 2)} | {median(wall, 2)} |")
     if args.absolute:
         print_absolute(rows, pipelines + [args.reference])
 
@@ -82,8 +78,8 @@ def print_absolute(rows, pipelines):
     for pipeline in pipelines:
         mine = [r for r in rows if r["pipeline"] == pipeline]
         ok = [r for r in mine if r["status"] == "success"]
-        print(f"| {pipeline} | {len(ok)}/{len(mine)} | {median([r['path_length'] for r in ok])} "
-              f"| {median([r['least_distance'] for r in ok], 4)} | {median([r['wall_s'] for r in ok])} |")
+        print(f"| {pipeline} | {len(ok)}/{len(mine)} | {median([r['path_length'] for r in ok], 2)} "
+              f"| {median([r['least_distance'] for r in ok], 4)} | {median([r['wall_s'] for r in ok], 2)} |")
 
 
 if __name__ == "__main__":

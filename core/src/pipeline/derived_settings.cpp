@@ -16,6 +16,12 @@ constexpr int kMostMeshPoints = 40;  // measured on the tune half: 80 gave 9 % s
 
 }  // namespace
 
+Eigen::VectorXd jointWeights(const Problem& problem, const RobotModel& robot) {
+  const std::vector<double>& w = problem.variational.weights;
+  return w.empty() ? Eigen::VectorXd(Eigen::VectorXd::Ones(robot.dof()))
+                   : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(w.data(), robot.dof()));
+}
+
 double effectiveClearance(const Problem& problem, const RobotModel& robot) {
   if (problem.clearance) return *problem.clearance;
   if (problem.pipeline == PipelinePreset::Paper) return 0.0;
@@ -39,9 +45,7 @@ PotentialConstants potentialConstants(const Problem& problem, const RobotModel& 
   } else if (derive) {
     // The kinetic energy of the straight segment, 1/2 |goal - start|_W^2 over u in [0, 1]:
     // P then weighs as much as the shortest conceivable path, whatever the units and scale.
-    const Eigen::VectorXd weights =
-        v.weights.empty() ? Eigen::VectorXd(Eigen::VectorXd::Ones(robot.dof()))
-                          : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.weights.data(), robot.dof()));
+    const Eigen::VectorXd weights = jointWeights(problem, robot);
     const Eigen::VectorXd delta = goal - start;
     constants.c1 = std::max(0.5 * delta.dot(weights.cwiseProduct(delta)), 1e-6);
   } else {

@@ -21,9 +21,7 @@ VariationalSettings variationalSettings(const Problem& problem, const RobotModel
   settings.c1 = constants.c1;
   settings.c2 = constants.c2;
   settings.d0 = constants.d0;
-  settings.weights = v.weights.empty()
-                         ? Eigen::VectorXd::Ones(robot.dof())
-                         : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.weights.data(), robot.dof()));
+  settings.weights = jointWeights(problem, robot);
   settings.formulation = v.formulation;
   settings.mesh_points = meshPointsFor(problem, robot, path);
   settings.clearance = effectiveClearance(problem, robot);

@@ -18,6 +18,8 @@ PathSummary summarise(const Problem& problem, const Scene& scene, const Path& in
  *  for planar robots). */
 double defaultD0(const RobotModel& robot);
 
+/** The diagonal of W: variational.weights, or one per joint. */
+Eigen::VectorXd jointWeights(const Problem& problem, const RobotModel& robot);
 /** The clearance the path should keep (world units): the problem's `clearance`, else 0.02 m
  *  for spatial robots and 2 % of a planar chain's reach; 0 in the paper pipeline. */
 double effectiveClearance(const Problem& problem, const RobotModel& robot);
