@@ -21,4 +21,15 @@ function(varplan_add_plugin name)
   if(DEFINED VARPLAN_PLUGIN_SUBDIR)
     install(TARGETS ${target} LIBRARY DESTINATION ${VARPLAN_PLUGIN_SUBDIR})
   endif()
+  # In varplan's own build: a manifest beside the library, so the registry loads the library
+  # only when a problem selects one of its plugins. Without one it is loaded at start.
+  if(DEFINED VARPLAN_PLUGIN_MANIFEST_TOOL)
+    add_dependencies(${target} ${VARPLAN_PLUGIN_MANIFEST_TOOL})
+    add_custom_command(TARGET ${target} POST_BUILD
+      COMMAND $<TARGET_FILE:${VARPLAN_PLUGIN_MANIFEST_TOOL}> $<TARGET_FILE:${target}>
+      COMMENT "Writing the manifest of ${target}" VERBATIM)
+    if(DEFINED VARPLAN_PLUGIN_SUBDIR)
+      install(FILES $<TARGET_FILE_DIR:${target}>/${target}.manifest DESTINATION ${VARPLAN_PLUGIN_SUBDIR})
+    endif()
+  endif()
 endfunction()

@@ -29,6 +29,8 @@ add_library(varplan_core SHARED
   src/plugin/path_checker.cpp
   src/plugin/path_shortener.cpp
   src/plugin/path_utils.cpp
+  src/plugin/plugin_catalogue.cpp
+  src/plugin/plugin_manifest.cpp
   src/plugin/plugin_registry.cpp
   src/plugin/robot_model.cpp
   src/plugin/seed_planner.cpp

@@ -25,3 +25,8 @@ target_link_libraries(varplan_cli PUBLIC varplan_core nlohmann_json::nlohmann_js
 add_executable(varplan varplan/main.cpp)
 target_link_libraries(varplan PRIVATE varplan_cli)
 install(TARGETS varplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Writes each plugin's manifest at build time (cmake/VarplanPlugin.cmake), so that the
+# registry loads only the libraries a problem selects.
+add_executable(varplan_plugin_manifest plugin_manifest/main.cpp)
+target_link_libraries(varplan_plugin_manifest PRIVATE varplan_core)

@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "plugin_catalogue.h"
 #include "varplan/plugin/errors.h"
-#include "varplan/plugin/plugin_api.h"
 
 namespace varplan {
 namespace fs = std::filesystem;
@@ -25,8 +25,10 @@ std::string toString(PluginKind kind) {
   return "unknown";
 }
 
-PluginRegistry::PluginRegistry() = default;
+PluginRegistry::PluginRegistry() : catalogue_(std::make_unique<detail::PluginCatalogue>()) {}
 PluginRegistry::~PluginRegistry() = default;
+PluginRegistry::PluginRegistry(PluginRegistry&&) noexcept = default;
+PluginRegistry& PluginRegistry::operator=(PluginRegistry&&) noexcept = default;
 
 std::vector<fs::path> PluginRegistry::defaultSearchPath() {
   std::vector<fs::path> directories;
@@ -46,181 +48,186 @@ std::vector<fs::path> PluginRegistry::defaultSearchPath() {
   return directories;
 }
 
+namespace {
+
+std::vector<fs::path> pluginLibrariesIn(const fs::path& directory) {
+  std::vector<fs::path> libraries;
+  std::error_code error;
+  if (!fs::is_directory(directory, error)) return libraries;
+  for (const auto& entry : fs::directory_iterator(directory, error)) {
+    const std::string file = entry.path().filename().string();
+    if (file.rfind("varplan_plugin_", 0) == 0 && entry.path().extension() == ".so") {
+      libraries.push_back(entry.path());
+    }
+  }
+  std::sort(libraries.begin(), libraries.end());  // deterministic order
+  return libraries;
+}
+
+}  // namespace
+
 void PluginRegistry::loadFrom(const std::vector<fs::path>& directories) {
+  std::lock_guard lock(catalogue_->mutex);
   for (const fs::path& directory : directories) {
-    searched_.push_back(directory);
-    std::error_code error;
-    if (!fs::is_directory(directory, error)) continue;
-    std::vector<fs::path> libraries;
-    for (const auto& entry : fs::directory_iterator(directory, error)) {
-      const std::string file = entry.path().filename().string();
-      if (file.rfind("varplan_plugin_", 0) == 0 && entry.path().extension() == ".so") {
-        libraries.push_back(entry.path());
+    catalogue_->searched.push_back(directory);
+    for (const fs::path& library : pluginLibrariesIn(directory)) {
+      if (const auto manifest = readManifestFor(library)) {
+        catalogue_->offer(library, *manifest);
+      } else {
+        catalogue_->load(library);
       }
     }
-    std::sort(libraries.begin(), libraries.end());  // deterministic order
-    for (const fs::path& library : libraries) loadLibrary(library);
   }
 }
 
 bool PluginRegistry::loadLibrary(const fs::path& library) {
-  // Loaded once per process and never closed: objects made by a plugin may live
-  // until exit, and their code must stay mapped.
-  void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    const char* why = dlerror();
-    broken_.push_back({library, std::string("dlopen failed: ") + (why ? why : "unknown error")});
-    return false;
-  }
-  using AbiFunction = int (*)();
-  using RegisterFunction = void (*)(PluginRegistrar&);
-  auto abi = reinterpret_cast<AbiFunction>(dlsym(handle, "varplan_plugin_abi_version"));
-  auto entry = reinterpret_cast<RegisterFunction>(dlsym(handle, "varplan_register_plugins"));
-  if (abi == nullptr || entry == nullptr) {
-    broken_.push_back({library,
-                       "not a varplan plugin: it lacks varplan_plugin_abi_version or "
-                       "varplan_register_plugins (use VARPLAN_REGISTER_PLUGINS)"});
-    return false;
-  }
-  if (abi() != kPluginAbiVersion) {
-    broken_.push_back({library, "built for plugin ABI version " + std::to_string(abi()) +
-                                    ", this varplan core has version " + std::to_string(kPluginAbiVersion) +
-                                    ": rebuild the plugin"});
-    return false;
-  }
-  loading_ = library;
-  try {
-    entry(*this);
-  } catch (const std::exception& error) {
-    broken_.push_back({library, std::string("its registration threw: ") + error.what()});
-    loading_.clear();
-    return false;
-  }
-  loading_.clear();
-  return true;
-}
-
-void PluginRegistry::add(Entry entry) {
-  entry.info.library = loading_;
-  auto key = std::make_pair(entry.info.kind, entry.info.name);
-  if (entries_.count(key) != 0) {
-    broken_.push_back({loading_, toString(entry.info.kind) + " plugin '" + entry.info.name +
-                                     "' is shadowed by the one from " +
-                                     entries_.at(key).info.library.string()});
-    return;
-  }
-  for (const ParameterSpec& spec : entry.info.parameters) {  // a plugin author's mistake, caught at load
-    const std::string wrong = checkAllowed(spec, spec.default_value);
-    if (!wrong.empty()) {
-      broken_.push_back({loading_, toString(entry.info.kind) + " plugin '" + entry.info.name +
-                                       "': the default of " + spec.name + " " + wrong});
-      return;
-    }
-  }
-  entries_.emplace(std::move(key), std::move(entry));
+  std::lock_guard lock(catalogue_->mutex);
+  return catalogue_->load(library);
 }
 
 void PluginRegistry::addRobotModel(const std::string& name, const std::string& description,
                                    RobotModelTraits traits, RobotModelFactory factory) {
-  Entry entry{
-      {PluginKind::RobotModel, name, description, {}, {}, std::move(traits)}, std::move(factory), {}, {}, {}};
-  add(std::move(entry));
+  std::lock_guard lock(catalogue_->mutex);
+  CatalogueRegistrar(*catalogue_).addRobotModel(name, description, std::move(traits), std::move(factory));
 }
 
-std::string PluginRegistry::robotModelForFile(const std::filesystem::path& file,
-                                              const std::string& where) const {
+void PluginRegistry::addCollisionBackend(const std::string& name, const std::string& description,
+                                         CollisionBackendFactory factory) {
+  std::lock_guard lock(catalogue_->mutex);
+  CatalogueRegistrar(*catalogue_).addCollisionBackend(name, description, std::move(factory));
+}
+
+void PluginRegistry::addSeedPlanner(const std::string& name, const std::string& description,
+                                    std::vector<ParameterSpec> parameters, SeedPlannerFactory factory) {
+  std::lock_guard lock(catalogue_->mutex);
+  CatalogueRegistrar(*catalogue_)
+      .addSeedPlanner(name, description, std::move(parameters), std::move(factory));
+}
+
+void PluginRegistry::addBvpSolver(const std::string& name, const std::string& description,
+                                  std::vector<ParameterSpec> parameters, BvpSolverFactory factory) {
+  std::lock_guard lock(catalogue_->mutex);
+  CatalogueRegistrar(*catalogue_).addBvpSolver(name, description, std::move(parameters), std::move(factory));
+}
+
+void PluginRegistry::addPathShortener(const std::string& name, const std::string& description,
+                                      std::vector<ParameterSpec> parameters, PathShortenerFactory factory) {
+  std::lock_guard lock(catalogue_->mutex);
+  CatalogueRegistrar(*catalogue_)
+      .addPathShortener(name, description, std::move(parameters), std::move(factory));
+}
+
+namespace {
+
+/** The first robot model (by name) whose traits list the extension, in what is loaded or offered. */
+std::string robotReading(const detail::PluginCatalogue& catalogue, const std::string& extension) {
+  std::map<std::string, const RobotModelTraits*> robots;
+  for (const auto& [key, offer] : catalogue.offers) {
+    if (key.first == PluginKind::RobotModel) robots[key.second] = &offer.robot_traits;
+  }
+  for (const auto& [key, entry] : catalogue.entries) {
+    if (key.first == PluginKind::RobotModel) robots[key.second] = &entry.info.robot_traits;
+  }
+  for (const auto& [name, traits] : robots) {
+    const auto& known = traits->file_extensions;
+    if (std::find(known.begin(), known.end(), extension) != known.end()) return name;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string PluginRegistry::robotModelForFile(const fs::path& file, const std::string& where) const {
   std::string extension = file.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::lock_guard lock(catalogue_->mutex);
+  std::string reader = robotReading(*catalogue_, extension);
+  if (reader.empty()) {
+    catalogue_->loadAllOffered();
+    reader = robotReading(*catalogue_, extension);
+  }
+  if (!reader.empty()) return reader;
   std::string readers;
-  for (const auto& [key, entry] : entries_) {
+  for (const auto& [key, entry] : catalogue_->entries) {
     if (key.first != PluginKind::RobotModel) continue;
-    const auto& known = entry.info.robot_traits.file_extensions;
-    if (std::find(known.begin(), known.end(), extension) != known.end()) return key.second;
-    for (const std::string& e : known) readers += (readers.empty() ? "" : ", ") + e + " (" + key.second + ")";
+    for (const std::string& e : entry.info.robot_traits.file_extensions)
+      readers += (readers.empty() ? "" : ", ") + e + " (" + key.second + ")";
   }
   throw InputError(where, "no robot-model plugin reads '" + extension + "' files (installed: " +
                               (readers.empty() ? "none" : readers) + "); name one in plugins.robot");
 }
 
-void PluginRegistry::addCollisionBackend(const std::string& name, const std::string& description,
-                                         CollisionBackendFactory factory) {
-  Entry entry{{PluginKind::CollisionBackend, name, description, {}, {}, {}}, {}, std::move(factory), {}, {}};
-  add(std::move(entry));
-}
-
-void PluginRegistry::addSeedPlanner(const std::string& name, const std::string& description,
-                                    std::vector<ParameterSpec> parameters, SeedPlannerFactory factory) {
-  Entry entry{{PluginKind::SeedPlanner, name, description, {}, std::move(parameters), {}},
-              {},
-              {},
-              std::move(factory),
-              {}};
-  add(std::move(entry));
-}
-
-void PluginRegistry::addBvpSolver(const std::string& name, const std::string& description,
-                                  std::vector<ParameterSpec> parameters, BvpSolverFactory factory) {
-  const ParameterSpec time_limit = BvpSolver::timeLimitParameter();
-  if (std::none_of(parameters.begin(), parameters.end(),
-                   [&time_limit](const ParameterSpec& spec) { return spec.name == time_limit.name; })) {
-    parameters.push_back(time_limit);
-  }
-  Entry entry{{PluginKind::BvpSolver, name, description, {}, std::move(parameters), {}},
-              {},
-              {},
-              {},
-              std::move(factory)};
-  add(std::move(entry));
-}
-
-void PluginRegistry::addPathShortener(const std::string& name, const std::string& description,
-                                      std::vector<ParameterSpec> parameters, PathShortenerFactory factory) {
-  Entry entry{{PluginKind::PathShortener, name, description, {}, std::move(parameters), {}}, {}, {}, {}, {}};
-  entry.shortener = std::move(factory);
-  add(std::move(entry));
-}
-
 bool PluginRegistry::has(PluginKind kind, const std::string& name) const {
-  return entries_.count({kind, name}) != 0;
+  std::lock_guard lock(catalogue_->mutex);
+  if (catalogue_->knows({kind, name})) return true;
+  catalogue_->loadAllOffered();
+  return catalogue_->knows({kind, name});
 }
 
-const PluginRegistry::Entry& PluginRegistry::find(PluginKind kind, const std::string& name,
-                                                  const std::string& where) const {
-  auto it = entries_.find({kind, name});
-  if (it != entries_.end()) return it->second;
+namespace {
+
+[[noreturn]] void throwUnknown(const detail::PluginCatalogue& catalogue, PluginKind kind,
+                               const std::string& name, const std::string& where) {
   std::ostringstream message;
   message << "unknown " << toString(kind) << " plugin '" << name << "'; available:";
   bool any = false;
-  for (const auto& [key, entry] : entries_) {
+  for (const auto& [key, entry] : catalogue.entries) {
     if (key.first != kind) continue;
     message << (any ? ", " : " ") << key.second;
     any = true;
   }
   if (!any) message << " none";
   message << "; searched:";
-  if (searched_.empty()) message << " nothing (no plugin directory was searched)";
-  for (const fs::path& directory : searched_) message << ' ' << directory.string();
-  for (const BrokenPlugin& broken : broken_) {
+  if (catalogue.searched.empty()) message << " nothing (no plugin directory was searched)";
+  for (const fs::path& directory : catalogue.searched) message << ' ' << directory.string();
+  for (const BrokenPlugin& broken : catalogue.broken) {
     message << "; unusable " << broken.library.string() << ": " << broken.reason;
   }
   throw InputError(where, message.str());
 }
 
+/** The entry (its library loaded if need be); throws InputError at `where` when unknown. */
+const detail::PluginCatalogue::Entry& findEntry(detail::PluginCatalogue& catalogue, PluginKind kind,
+                                                const std::string& name, const std::string& where) {
+  std::lock_guard lock(catalogue.mutex);
+  if (const auto* entry = catalogue.lookup({kind, name})) return *entry;
+  throwUnknown(catalogue, kind, name, where);
+}
+
+}  // namespace
+
 const PluginInfo& PluginRegistry::info(PluginKind kind, const std::string& name,
                                        const std::string& where) const {
-  return find(kind, name, where).info;
+  return findEntry(*catalogue_, kind, name, where).info;
 }
 
 std::vector<PluginInfo> PluginRegistry::plugins() const {
+  std::lock_guard lock(catalogue_->mutex);
+  catalogue_->loadAllOffered();
   std::vector<PluginInfo> out;
-  for (const auto& [key, entry] : entries_) out.push_back(entry.info);
+  for (const auto& [key, entry] : catalogue_->entries) out.push_back(entry.info);
   return out;
+}
+
+std::vector<BrokenPlugin> PluginRegistry::brokenPlugins() const {
+  std::lock_guard lock(catalogue_->mutex);
+  return catalogue_->broken;
+}
+
+std::vector<fs::path> PluginRegistry::searchedDirectories() const {
+  std::lock_guard lock(catalogue_->mutex);
+  return catalogue_->searched;
+}
+
+std::vector<fs::path> PluginRegistry::loadedLibraries() const {
+  std::lock_guard lock(catalogue_->mutex);
+  return catalogue_->loaded;
 }
 
 std::unique_ptr<RobotModel> PluginRegistry::createRobotModel(const std::string& name,
                                                              const RobotSource& source,
                                                              const std::string& where) const {
-  return find(PluginKind::RobotModel, name, where).robot(source);
+  return findEntry(*catalogue_, PluginKind::RobotModel, name, where).robot(source);
 }
 
 std::unique_ptr<CollisionBackend> PluginRegistry::createCollisionBackend(const std::string& name,
@@ -228,22 +235,22 @@ std::unique_ptr<CollisionBackend> PluginRegistry::createCollisionBackend(const s
                                                                          const World& world,
                                                                          const CollisionOptions& options,
                                                                          const std::string& where) const {
-  return find(PluginKind::CollisionBackend, name, where).collision(robot, world, options);
+  return findEntry(*catalogue_, PluginKind::CollisionBackend, name, where).collision(robot, world, options);
 }
 
 std::unique_ptr<SeedPlanner> PluginRegistry::createSeedPlanner(const std::string& name,
                                                                const std::string& where) const {
-  return find(PluginKind::SeedPlanner, name, where).seed();
+  return findEntry(*catalogue_, PluginKind::SeedPlanner, name, where).seed();
 }
 
 std::unique_ptr<BvpSolver> PluginRegistry::createBvpSolver(const std::string& name,
                                                            const std::string& where) const {
-  return find(PluginKind::BvpSolver, name, where).solver();
+  return findEntry(*catalogue_, PluginKind::BvpSolver, name, where).solver();
 }
 
 std::unique_ptr<PathShortener> PluginRegistry::createPathShortener(const std::string& name,
                                                                    const std::string& where) const {
-  return find(PluginKind::PathShortener, name, where).shortener();
+  return findEntry(*catalogue_, PluginKind::PathShortener, name, where).shortener();
 }
 
 }  // namespace varplan

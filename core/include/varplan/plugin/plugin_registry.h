@@ -69,24 +69,34 @@ class PluginRegistrar {
                                 std::vector<ParameterSpec> parameters, PathShortenerFactory factory) = 0;
 };
 
+namespace detail {
+struct PluginCatalogue;  // the registry's state, defined in core's sources
+}
+
 /** \brief The catalogue of plugins: factories by kind and name.
  *
  * Libraries are loaded once per process and never unloaded, so the loader
- * outlives every object a plugin created (class_loader's lesson). The first
- * plugin found under a name wins; later ones are recorded as shadowed.
+ * outlives every object a plugin created (class_loader's lesson). A library with
+ * a manifest beside it (plugin_manifest.h) is loaded only when one of its plugins
+ * is first asked for; one without is loaded when found. The first plugin found
+ * under a name wins; later ones are recorded as shadowed. Lookups may load a
+ * library, so they are serialised: a registry can be shared between threads.
  */
 class PluginRegistry : public PluginRegistrar {
  public:
   PluginRegistry();
   ~PluginRegistry() override;
+  PluginRegistry(PluginRegistry&&) noexcept;
+  PluginRegistry& operator=(PluginRegistry&&) noexcept;
 
   /** \brief The directories searched by default: each entry of VARPLAN_PLUGIN_PATH
    *  (colon-separated), then lib/varplan/plugins beside the core library. */
   static std::vector<std::filesystem::path> defaultSearchPath();
 
-  /** \brief Loads every varplan_plugin_*.so in the directories, in order. */
+  /** \brief Finds every varplan_plugin_*.so in the directories, in order: those with a
+   *  manifest are noted for later, the others loaded now. */
   void loadFrom(const std::vector<std::filesystem::path>& directories);
-  /** \brief Loads one library; a failure is recorded in brokenPlugins() and returned false. */
+  /** \brief Loads one library now; a failure is recorded in brokenPlugins() and returned false. */
   bool loadLibrary(const std::filesystem::path& library);
 
   void addRobotModel(const std::string& name, const std::string& description, RobotModelTraits traits,
@@ -114,32 +124,22 @@ class PluginRegistry : public PluginRegistrar {
   std::unique_ptr<PathShortener> createPathShortener(const std::string& name,
                                                      const std::string& where = "plugins.shortener") const;
 
+  /** \brief Whether a plugin of that kind and name exists (a manifest's word suffices). */
   bool has(PluginKind kind, const std::string& name) const;
   /** \brief The robot-model plugin that reads files with this file's extension (the first by
    *  name); throws InputError at `where` when none does. */
   std::string robotModelForFile(const std::filesystem::path& file, const std::string& where) const;
   /** \brief Description of a registered plugin; throws InputError when unknown. */
   const PluginInfo& info(PluginKind kind, const std::string& name, const std::string& where) const;
+  /** \brief Every plugin, with its description: loads every library. */
   std::vector<PluginInfo> plugins() const;
-  const std::vector<BrokenPlugin>& brokenPlugins() const { return broken_; }
-  const std::vector<std::filesystem::path>& searchedDirectories() const { return searched_; }
+  std::vector<BrokenPlugin> brokenPlugins() const;
+  std::vector<std::filesystem::path> searchedDirectories() const;
+  /** \brief The libraries loaded so far, in the order they were loaded. */
+  std::vector<std::filesystem::path> loadedLibraries() const;
 
  private:
-  struct Entry {
-    PluginInfo info;
-    RobotModelFactory robot;
-    CollisionBackendFactory collision;
-    SeedPlannerFactory seed;
-    BvpSolverFactory solver;
-    PathShortenerFactory shortener{};
-  };
-  void add(Entry entry);
-  const Entry& find(PluginKind kind, const std::string& name, const std::string& where) const;
-
-  std::map<std::pair<PluginKind, std::string>, Entry> entries_;
-  std::vector<BrokenPlugin> broken_;
-  std::vector<std::filesystem::path> searched_;
-  std::filesystem::path loading_;  ///< library whose entry point is running
+  std::unique_ptr<detail::PluginCatalogue> catalogue_;  // behind a pointer: const lookups load libraries
 };
 
 }  // namespace varplan
