@@ -30,6 +30,7 @@ add_executable(varplan_tests
   core/path_utils_test.cpp
   core/planar_geometry_test.cpp
   core/plugin_registry_test.cpp
+  core/input_file_test.cpp
   core/problem_loader_test.cpp
   plugins/convex_distance_test.cpp
   plugins/planar_chain_test.cpp
@@ -68,7 +69,7 @@ add_test(NAME docs.plan_in_code COMMAND plan_in_code)
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_input)
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh)
 set(bad_input_cases
-  "missing_problem_file|${bad}/no_such_file.yaml|no_such_file.yaml: cannot open file"
+  "missing_problem_file|${bad}/no_such_file.yaml|no_such_file.yaml: file not found"
   "bad_yaml|${bad}/bad_yaml.yaml|bad_yaml.yaml:5:5: invalid YAML"
   "unknown_key|${bad}/unknown_key.yaml|unknown_key.yaml:5:1: unknown key 'strat'"
   "wrong_joint_count|${bad}/wrong_joint_count.yaml|wrong_joint_count.yaml:4:8: start has 3 values but the robot has 2 joints"
@@ -91,7 +92,13 @@ set(bad_input_cases
   "urdf_malformed|${bad}/spatial/urdf_malformed.yaml|arm_malformed.urdf:4:1: not well-formed XML"
   "unknown_tip_link|${bad}/spatial/unknown_tip_link.yaml|arm.urdf: tip link 'gripper' is not a link of the robot"
   "urdf_wrong_joint_count|${bad}/spatial/urdf_wrong_joint_count.yaml|urdf_wrong_joint_count.yaml:5:8: start has 2 values but the robot has 1 joints"
-  "unknown_shape|${bad}/spatial/unknown_shape.yaml|unknown_shape_world.yaml:3:25: objects.0..shape: unknown shape 'cone'")
+  "unknown_shape|${bad}/spatial/unknown_shape.yaml|unknown_shape_world.yaml:3:25: objects.0..shape: unknown shape 'cone'"
+  "duplicate_key|${bad}/duplicate_key.yaml|duplicate_key.yaml:7:1: duplicate key 'angle_unit' .first at line 4.: a key may appear only once"
+  "duplicate_nested_key|${bad}/duplicate_nested_key.yaml|duplicate_nested_key.yaml:9:3: duplicate key 'seed' .first at line 7."
+  "duplicate_world_key|${bad}/duplicate_world_key.yaml|duplicate_world_key_world.yaml:4:1: duplicate key 'bounds' .first at line 3."
+  "robot_is_directory|${bad}/robot_is_directory.yaml|robot_is_directory.yaml:2:8: robot: .*good is a directory. a robot file was expected"
+  "deep_nesting|${bad}/deep_nesting.yaml|deep_nesting.yaml:6: YAML nested more than 100 levels deep"
+  "not_utf8|${bad}/not_utf8.yaml|not_utf8.yaml:3: is not UTF-8 text")
 foreach(case IN LISTS bad_input_cases)
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)
@@ -107,6 +114,25 @@ add_test(NAME bad_input.compare_backends.unknown_backend COMMAND ${expect} 2 "--
   $<TARGET_FILE:varplan> compare-backends ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml --backends fcl,ode)
 add_test(NAME bad_input.set_argument COMMAND ${expect} 2 "--set variational.c2=oops: variational.c2: expected a number"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set variational.c2=oops)
+add_test(NAME bad_input.set_duplicate_key COMMAND ${expect} 2 "--set variational.weights=.a: 1, a: 2.: the value: .*duplicate key 'a'"
+  $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set "variational.weights={a: 1, a: 2}")
+add_test(NAME good_input.crlf_and_byte_order_mark COMMAND ${expect} 0 ".*"
+  $<TARGET_FILE:varplan> check ${CMAKE_CURRENT_SOURCE_DIR}/data/good/crlf_bom.yaml)
+foreach(limit IN ITEMS "variational.mesh_points=100000000|variational.mesh_points: must be from 0 to 2000, got 100000000"
+                       "multi_start.seeds=100000|multi_start.seeds: must be from 1 to 1000, got 100000"
+                       "multi_start.threads=4294967297|multi_start.threads: must be from 0 to 256, got 4294967297"
+                       "format_version=4294967297|format_version: unsupported version 4294967297")
+  string(REPLACE "|" ";" fields "${limit}")
+  list(GET fields 0 setting)
+  list(GET fields 1 pattern)
+  string(REGEX REPLACE "[=.]" "_" name "${setting}")
+  add_test(NAME bad_input.limit.${name} COMMAND ${expect} 2 "${pattern}"
+    $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set ${setting})
+endforeach()
+add_test(NAME bad_input.limit.max_step_negative COMMAND ${expect} 2 "--max-step: must be a positive number"
+  $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --max-step -1)
+add_test(NAME bad_input.limit.max_step_tiny COMMAND ${expect} 2 "the path would have more than 1000000 points"
+  $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --max-step 1e-9)
 add_test(NAME bad_input.weights_count COMMAND ${expect} 2 "--set variational.weights=.1, 2, 3.: variational.weights has 3 entries"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set "variational.weights=[1, 2, 3]")
 

@@ -10,6 +10,7 @@
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -19,6 +20,8 @@
 
 namespace varplan {
 namespace {
+
+constexpr double kMaxDenseBytes = 1024.0 * 1024.0 * 1024.0;  // the dense Jacobian, at most
 
 std::string flagName(long flag) {
   char* name = KINGetReturnFlagName(flag);  // malloc'd by SUNDIALS
@@ -145,8 +148,15 @@ class KinsolSolver final : public BvpSolver {
   BvpResult doSolve(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
                     const BvpOptions& options, const ParameterSet& parameters) override {
     const FdeLayout layout(problem);
-    KinsolSession session(layout.unknowns(), layout.lowerBandwidth(), layout.upperBandwidth(),
-                          parameters.getString("linear_solver") == "band");
+    const bool band = parameters.getString("linear_solver") == "band";
+    const double dense_bytes = 8.0 * double(layout.unknowns()) * double(layout.unknowns());
+    if (!band && dense_bytes > kMaxDenseBytes) {  // checked before allocating, not after
+      throw InputError("bvp_solver.kinsol.linear_solver",
+                       "dense would need " + std::to_string(std::llround(dense_bytes / (1 << 20))) +
+                           " MiB for " + std::to_string(layout.unknowns()) +
+                           " unknowns (the limit is 1024 MiB): use band, or fewer variational.mesh_points");
+    }
+    KinsolSession session(layout.unknowns(), layout.lowerBandwidth(), layout.upperBandwidth(), band);
     return relax(problem, initial, options,
                  [&session](const RelaxationState& state) { return session.step(state); });
   }

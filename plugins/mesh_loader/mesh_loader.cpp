@@ -9,8 +9,12 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "varplan/kit/loading/input_file.h"
+
 namespace varplan::mesh {
 namespace {
+
+constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{512} << 20;  // far above any robot mesh
 
 void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
              const Eigen::Vector3d& scale, TriangleMesh& out) {
@@ -34,6 +38,7 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 
 std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
   if (!std::filesystem::exists(file)) throw std::runtime_error("mesh file not found: " + file.string());
+  detail::requireRegularFile(file, kMaxMeshFileBytes, "mesh file");  // no directory, FIFO or device
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);

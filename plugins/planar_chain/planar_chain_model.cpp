@@ -96,7 +96,8 @@ Eigen::VectorXd PlanarChainModel::sweepBounds() const {
 }
 
 std::unique_ptr<RobotModel> loadPlanarChain(const RobotSource& source) {
-  const YAML::Node root = source.text.empty() ? detail::loadYamlFile(source.file) : YAML::Load(source.text);
+  const YAML::Node root = source.text.empty() ? detail::loadYamlFile(source.file)
+                                              : detail::loadYamlText(source.text, source.file.string());
   const SourceLocator locator(source.file.string());
   const detail::Fields top(root, "", locator);
   top.allowOnly({"planar_chain"});

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "varplan/kit/loading/input_file.h"
 #include "varplan/plugin/errors.h"
 
 namespace varplan::urdf {
@@ -22,12 +23,7 @@ std::string XmlDocument::where(const TiXmlNode* node) const {
 }
 
 std::string readTextFile(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) throw InputError(file.string(), "file not found");
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return detail::readInputText(file);
 }
 
 }  // namespace varplan::urdf

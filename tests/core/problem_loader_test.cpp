@@ -73,7 +73,7 @@ TEST(ProblemLoader, ErrorsNameFileLineAndKey) {
                 .find("unknown_key.yaml:5:1: unknown key 'strat'"),
             std::string::npos);
   const std::string missing = errorOf(VARPLAN_TEST_DATA_DIR "/no_such_problem.yaml");
-  EXPECT_NE(missing.find("no_such_problem.yaml: cannot open file"), std::string::npos);
+  EXPECT_NE(missing.find("no_such_problem.yaml: file not found"), std::string::npos);
 }
 
 TEST(ProblemLoader, PluginSectionKeysAreCheckedAgainstThePlugin) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 
+#include "varplan/kit/loading/input_file.h"
 #include "varplan/plugin/errors.h"
 #include "varplan/plugin/path_utils.h"
 
@@ -42,11 +43,15 @@ PathAudit auditPath(const Problem& problem, const Scene& scene, const Path& raw)
 }
 
 Path readResultPath(const std::string& file, const std::string& option) {
-  std::ifstream in(file);
-  if (!in) throw InputError(option + " " + file, "cannot open the file");
+  std::string text;
+  try {
+    text = detail::readInputText(file);
+  } catch (const InputError& error) {
+    throw InputError(option + " " + error.where(), error.message());
+  }
   nlohmann::json document;
   try {
-    document = nlohmann::json::parse(in);
+    document = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {
     throw InputError(option + " " + file, std::string("not valid JSON: ") + error.what());
   }

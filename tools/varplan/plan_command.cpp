@@ -1,4 +1,6 @@
 // varplan plan: the pipeline on one problem, the result JSON of the contract.
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "varplan/cli_support.h"
@@ -52,6 +54,23 @@ void emit(const nlohmann::json& document, const std::string& json_path, std::ost
   }
 }
 
+constexpr std::size_t kMaxOutputPoints = 1000000;  // --max-step may not ask for more
+
+/** The path densified for --max-step; refuses, before allocating, a step that would make
+ *  more than kMaxOutputPoints points. */
+Path densifiedForOutput(const Path& path, double max_step) {
+  std::size_t points = 1;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double largest = (path[k] - path[k - 1]).cwiseAbs().maxCoeff();
+    points += static_cast<std::size_t>(std::min(1e18, std::max(1.0, std::ceil(largest / max_step))));
+    if (points > kMaxOutputPoints) {
+      throw InputError("--max-step " + std::to_string(max_step),
+                       "the path would have more than " + std::to_string(kMaxOutputPoints) + " points");
+    }
+  }
+  return densifyPath(path, max_step);
+}
+
 /** Several seeds on a thread pool; the best run is the result. */
 PlanResult planSeveral(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options,
                        double max_step, nlohmann::json& document) {
@@ -60,7 +79,7 @@ PlanResult planSeveral(const Problem& problem, const PluginRegistry& registry, c
   MultiStartResult runs = planMultiStart(problem, registry, options);
   if (max_step > 0.0) {
     for (StartRun& run : runs.runs) {
-      if (!run.result.path.empty()) run.result.path = densifyPath(run.result.path, max_step);
+      if (!run.result.path.empty()) run.result.path = densifiedForOutput(run.result.path, max_step);
     }
   }
   document = multiStartJson(problem, runs);
@@ -90,6 +109,8 @@ void addDiagnostics(const PlanArguments& args, const Problem& problem, const Plu
 }
 
 int planAndReport(const PlanArguments& args, std::ostream& out, std::ostream& err) {
+  if (!(args.max_step >= 0.0 && std::isfinite(args.max_step)))  // 0: not given
+    throw InputError("--max-step", "must be a positive number");
   const PluginRegistry registry = loadRegistry();
   const Problem problem = loadProblem(args.problem, args.sets);
   PlanOptions options;
@@ -103,7 +124,8 @@ int planAndReport(const PlanArguments& args, std::ostream& out, std::ostream& er
     result = planSeveral(problem, registry, options, args.max_step, document);
   } else {
     result = plan(problem, registry, options);
-    if (args.max_step > 0.0 && !result.path.empty()) result.path = densifyPath(result.path, args.max_step);
+    if (args.max_step > 0.0 && !result.path.empty())
+      result.path = densifiedForOutput(result.path, args.max_step);
     document = resultJson(problem, result);
   }
   addDiagnostics(args, problem, registry, result, history, document);

@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "varplan/kit/loading/input_file.h"
 #include "varplan/kit/loading/yaml_fields.h"
 #include "varplan/pipeline/problem.h"
 #include "varplan/plugin/errors.h"
@@ -124,8 +125,7 @@ void readVariational(const detail::Fields& doc, VariationalOptions& options) {
   if (v.has("c1")) options.c1 = positive("c1", 1.0);
   options.c2 = positive("c2", options.c2);
   if (v.has("d0")) options.d0 = positive("d0", 1.0);
-  options.max_iterations = static_cast<int>(v.integer("max_iterations", options.max_iterations));
-  if (options.max_iterations < 0) v.fail("max_iterations", "must be >= 0");
+  options.max_iterations = v.integerIn("max_iterations", options.max_iterations, 0, kMaxIterationsLimit);
   options.tolerance = positive("tolerance", options.tolerance);
   if (v.has("weights")) {
     options.weights = v.numbers("weights");
@@ -134,7 +134,7 @@ void readVariational(const detail::Fields& doc, VariationalOptions& options) {
     }
   }
   if (v.has("mesh_points")) {
-    options.mesh_points = static_cast<int>(v.integer("mesh_points", 0));
+    options.mesh_points = v.integerIn("mesh_points", 0, 0, kMaxMeshPoints);
     if (*options.mesh_points != 0 && *options.mesh_points < 3)
       v.fail("mesh_points", "must be 0 or at least 3");
   }
@@ -156,23 +156,30 @@ void readMultiStart(const detail::Fields& doc, MultiStartOptions& options) {
   if (!doc.has("multi_start")) return;
   const detail::Fields m = doc.map("multi_start");
   m.allowOnly({"seeds", "threads", "time_budget", "guess_planner"});
-  options.seeds = static_cast<int>(m.integer("seeds", options.seeds));
-  if (options.seeds < 1) m.fail("seeds", "must be at least 1");
-  options.threads = static_cast<int>(m.integer("threads", options.threads));
-  if (options.threads < 0) m.fail("threads", "must be >= 0");
+  options.seeds = m.integerIn("seeds", options.seeds, 1, kMaxMultiStartSeeds);
+  options.threads = m.integerIn("threads", options.threads, 0, kMaxMultiStartThreads);
   options.time_budget = m.number("time_budget", options.time_budget);
   if (options.time_budget < 0.0) m.fail("time_budget", "must be >= 0");
   options.guess_planner = m.string("guess_planner", options.guess_planner);
 }
 
+/** Fails at `key` unless the file it names is a regular file varplan may read. */
+void requireInputFile(const detail::Fields& doc, const std::string& key, const fs::path& file,
+                      const std::string& noun) {
+  if (!fs::exists(file)) doc.fail(key, noun + " not found: " + file.string());
+  try {
+    detail::requireRegularFile(file, detail::kMaxInputFileBytes, noun);
+  } catch (const InputError& error) {
+    doc.fail(key, file.string() + " " + error.message());
+  }
+}
+
 void readRobotOptions(const detail::Fields& doc, const fs::path& folder, Problem& problem) {
   problem.robot.file = relativeTo(folder, doc.string("robot"));
-  if (!fs::exists(problem.robot.file))
-    doc.fail("robot", "robot file not found: " + problem.robot.file.string());
+  requireInputFile(doc, "robot", problem.robot.file, "robot file");
   if (doc.has("srdf")) {
     problem.robot.srdf = relativeTo(folder, doc.string("srdf"));
-    if (!fs::exists(problem.robot.srdf))
-      doc.fail("srdf", "SRDF file not found: " + problem.robot.srdf.string());
+    requireInputFile(doc, "srdf", problem.robot.srdf, "SRDF file");
   }
   if (doc.has("tip_link")) {
     const YAML::Node tip = doc.node("tip_link");
@@ -210,9 +217,9 @@ std::pair<std::string, YAML::Node> parseOverride(const std::string& argument) {
     throw InputError(where, "'" + path + "' is not a dotted key path");
   }
   try {
-    return {path, YAML::Load(argument.substr(equals + 1))};
-  } catch (const YAML::Exception& error) {
-    throw InputError(where, "value is not valid YAML: " + error.msg);
+    return {path, detail::loadYamlText(detail::checkedText(argument.substr(equals + 1), where), where)};
+  } catch (const InputError& error) {
+    throw InputError(where, "the value: " + error.message());
   }
 }
 
@@ -235,16 +242,15 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   doc.allowOnly({"format_version", "robot", "world", "angle_unit", "start", "goal", "padding", "srdf",
                  "tip_link", "allowed_collisions", "pipeline", "clearance", "plugins", "seed_planner",
                  "bvp_solver", "path_shortener", "variational", "multi_start"});
-  problem.format_version = static_cast<int>(doc.integer("format_version", kFormatVersion));
-  if (problem.format_version != kFormatVersion) {
-    doc.fail("format_version", "unsupported version " + std::to_string(problem.format_version) +
+  const long long version = doc.integer("format_version", kFormatVersion);  // compared before any cast
+  if (version != kFormatVersion) {
+    doc.fail("format_version", "unsupported version " + std::to_string(version) +
                                    " (this varplan reads version " + std::to_string(kFormatVersion) + ")");
   }
   const fs::path folder = file.parent_path();
   readRobotOptions(doc, folder, problem);
   problem.world_file = relativeTo(folder, doc.string("world"));
-  if (!fs::exists(problem.world_file))
-    doc.fail("world", "world file not found: " + problem.world_file.string());
+  requireInputFile(doc, "world", problem.world_file, "world file");
   problem.world = loadWorld(problem.world_file);
 
   const std::string unit = doc.string("angle_unit", "deg");

@@ -18,6 +18,15 @@ namespace varplan {
 
 inline constexpr int kFormatVersion = 1;
 
+/** \name Limits on sizes a problem controls (docs/problem-format.md, "Limits"): beyond them the
+ *  loader refuses the value, exit 2, naming the key and the limit. */
+///@{
+inline constexpr int kMaxMeshPoints = 2000;          ///< variational.mesh_points
+inline constexpr int kMaxIterationsLimit = 1000000;  ///< variational.max_iterations
+inline constexpr int kMaxMultiStartSeeds = 1000;     ///< multi_start.seeds
+inline constexpr int kMaxMultiStartThreads = 256;    ///< multi_start.threads
+///@}
+
 /** \brief Plugin names by kind; an empty robot or collision name means "chosen from the robot file". */
 struct PluginSelection {
   std::string robot;

@@ -1,22 +1,79 @@
 #include "varplan/kit/loading/yaml_fields.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+
+#include "varplan/kit/loading/input_file.h"
 
 #include "varplan/plugin/errors.h"
 
 namespace varplan::detail {
 
-YAML::Node loadYamlFile(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open file");
-  try {
-    return YAML::Load(in);
-  } catch (const YAML::Exception& error) {
-    throw InputError(file.string() + ":" + std::to_string(error.mark.line + 1) + ":" +
-                         std::to_string(error.mark.column + 1),
-                     "invalid YAML: " + error.msg);
+namespace {
+
+constexpr int kMaxFlowNesting = 100;            // [ and { inside each other; a problem needs about 5
+constexpr std::size_t kMaxYamlNodes = 1000000;  // visits, aliases followed: no "billion laughs"
+
+std::string at(const std::string& where, const YAML::Mark& mark) {
+  return where + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+/** Refuses flow collections nested deeper than kMaxFlowNesting before yaml-cpp, which
+ *  recurses on them, can run out of stack. Brackets in quotes and comments count too: a
+ *  scan that tried to skip them could be fooled into missing real ones. */
+void checkFlowNesting(const std::string& text, const std::string& where) {
+  int depth = 0, line = 1;
+  for (const char c : text) {
+    if (c == '\n') ++line;
+    if (c == '[' || c == '{') ++depth;
+    if (c == ']' || c == '}') depth = std::max(0, depth - 1);
+    if (depth > kMaxFlowNesting) {
+      throw InputError(where + ":" + std::to_string(line),
+                       "YAML nested more than " + std::to_string(kMaxFlowNesting) + " levels deep");
+    }
   }
+}
+
+/** Refuses a key that appears twice in one map, at any depth, naming both lines. */
+void checkUniqueKeys(const YAML::Node& node, const std::string& where, std::size_t& visits) {
+  if (++visits > kMaxYamlNodes) {
+    throw InputError(where, "more than " + std::to_string(kMaxYamlNodes) +
+                                " YAML nodes (counting each use of an alias): refused");
+  }
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) checkUniqueKeys(item, where, visits);
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : YAML::Dump(it->first);
+    const auto [first, inserted] = seen.emplace(key, it->first.Mark());
+    if (!inserted) {
+      throw InputError(at(where, it->first.Mark()), "duplicate key '" + key + "' (first at line " +
+                                                        std::to_string(first->second.line + 1) +
+                                                        "): a key may appear only once");
+    }
+    checkUniqueKeys(it->second, where, visits);
+  }
+}
+
+}  // namespace
+
+YAML::Node loadYamlText(const std::string& text, const std::string& where) {
+  checkFlowNesting(text, where);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    throw InputError(at(where, error.mark), "invalid YAML: " + error.msg);
+  }
+  std::size_t visits = 0;
+  checkUniqueKeys(root, where, visits);
+  return root;
+}
+
+YAML::Node loadYamlFile(const std::filesystem::path& file) {
+  return loadYamlText(readInputText(file), file.string());
 }
 
 Fields::Fields(const YAML::Node& node, std::string path, const SourceLocator& locator)
@@ -111,6 +168,15 @@ long long Fields::integer(const std::string& key, long long fallback) const {
   const double value = number(key);
   if (value != std::floor(value) || std::abs(value) > 9.0e15) fail(key, "expected an integer");
   return static_cast<long long>(value);
+}
+
+int Fields::integerIn(const std::string& key, int fallback, int least, int most) const {
+  const long long value = integer(key, fallback);
+  if (value < least || value > most) {
+    fail(key, "must be from " + std::to_string(least) + " to " + std::to_string(most) + ", got " +
+                  std::to_string(value));
+  }
+  return static_cast<int>(value);
 }
 
 std::string Fields::string(const std::string& key) const {

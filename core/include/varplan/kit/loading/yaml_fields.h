@@ -36,8 +36,12 @@ std::pair<std::string, YAML::Node> parseOverride(const std::string& argument);
 
 namespace varplan::detail {
 
-/** \brief A YAML file parsed, or an InputError naming the file (and line of a syntax error). */
+/** \brief A YAML file parsed (read by readInputText), or an InputError naming the file and
+ *  line: a syntax error, a key twice in one map, flow collections nested too deep, too many
+ *  nodes through aliases. */
 YAML::Node loadYamlFile(const std::filesystem::path& file);
+/** \brief The same for YAML text already in memory; `where` names it in errors. */
+YAML::Node loadYamlText(const std::string& text, const std::string& where);
 
 /** \brief A YAML map at a dotted path, read strictly. */
 class Fields {
@@ -60,6 +64,8 @@ class Fields {
   double number(const std::string& key) const;
   double number(const std::string& key, double fallback) const;
   long long integer(const std::string& key, long long fallback) const;
+  /** \brief An integer within [least, most] (a documented limit), else InputError naming both. */
+  int integerIn(const std::string& key, int fallback, int least, int most) const;
   std::string string(const std::string& key) const;
   std::string string(const std::string& key, const std::string& fallback) const;
   bool boolean(const std::string& key, bool fallback) const;
