@@ -14,6 +14,7 @@ option(VARPLAN_WERROR "Treat compiler warnings as errors" OFF)
 option(VARPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VARPLAN_BUILD_TESTS "Build the tests" ON)
 option(VARPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(VARPLAN_BUILD_FUZZERS "Build the libFuzzer targets (clang only; instruments everything)" OFF)
 
 include(GNUInstallDirs)
 
@@ -29,6 +30,16 @@ if(VARPLAN_SANITIZE)
   # address which was not malloc()-ed". ASan's malloc is 16-byte aligned on x86-64, so keep
   # Eigen's allocation the same as the system libraries'.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(VARPLAN_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VARPLAN_BUILD_FUZZERS needs clang (CXX=clang++-16), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # as for VARPLAN_SANITIZE, above
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -54,6 +65,10 @@ add_subdirectory(tools)
 if(VARPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(VARPLAN_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(CMakePackageConfigHelpers)

@@ -1,5 +1,10 @@
 find_package(assimp REQUIRED)
 add_subdirectory(mesh_loader)
+if(VARPLAN_BUILD_FUZZERS)  # the fuzz build needs only the readers the fuzz targets call
+  add_subdirectory(planar_chain)
+  add_subdirectory(urdf)
+  return()
+endif()
 add_subdirectory(bullet)
 add_subdirectory(fcl)
 add_subdirectory(kinsol)

@@ -11,6 +11,7 @@ packages=(
   libsundials-dev
   libfcl-dev libccd-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libassimp-dev
   libompl-dev libboost-dev
+  clang-16 libclang-rt-16-dev  # the fuzz build: libFuzzer's runtime is only a recommendation of clang-16
 )
 
 # --figures: also what tools/reproduce-paper needs to draw (not needed to build or test).

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the dependencies (as root), checks formatting, builds with warnings as
 # errors and runs the whole test suite; then does the same under AddressSanitizer
-# and UndefinedBehaviorSanitizer. Build trees: build/release, build/sanitize.
+# and UndefinedBehaviorSanitizer, then builds the libFuzzer targets with clang-16 and runs
+# each briefly. Build trees: build/release, build/sanitize, build/fuzz.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${VARPLAN_JOBS:-2}
@@ -28,4 +29,7 @@ run_suite build/release -DCMAKE_BUILD_TYPE=Release -DVARPLAN_BUILD_BENCHMARKS=ON
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite build/sanitize -DVARPLAN_SANITIZE=ON -DVARPLAN_BUILD_BENCHMARKS=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
-echo "== all tests passed (release and sanitizers)"
+# The fuzz targets (tests/fuzz): each replays its corpus, then fuzzes for a few seconds.
+CC=clang-16 CXX=clang++-16 run_suite build/fuzz -DVARPLAN_BUILD_FUZZERS=ON -DVARPLAN_BUILD_TESTS=OFF \
+  -DVARPLAN_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
+echo "== all tests passed (release, sanitizers, fuzz targets)"

@@ -305,11 +305,41 @@ void addAllowedPairs(const RobotSource& source, const std::map<std::string, int>
 
 }  // namespace
 
+/** A URDF's joints must form a tree: no link the child of two joints, no loop. Checked here,
+ *  before urdfdom, which builds such graphs out of shared pointers it then leaks (fuzz_urdf
+ *  found it) and names neither the link nor the line. */
+void requireKinematicTree(const XmlDocument& doc, const std::map<std::string, const TiXmlElement*>& joints) {
+  std::map<std::string, const TiXmlElement*> parent_joint;  // child link -> its joint
+  std::map<std::string, std::string> parent_of;
+  for (const auto& [name, joint] : joints) {
+    const std::string child = joint->FirstChildElement("child")->Attribute("link");
+    const auto [first, inserted] = parent_joint.emplace(child, joint);
+    if (!inserted) {
+      throw InputError(doc.where(joint), "link '" + child + "' is the child of joint '" + name +
+                                             "' and of the joint at " + doc.where(first->second) +
+                                             ": a URDF's joints must form a tree");
+    }
+    parent_of[child] = joint->FirstChildElement("parent")->Attribute("link");
+  }
+  for (const auto& entry : parent_of) {
+    const std::string& start = entry.first;
+    std::string link = start;
+    for (std::size_t steps = 0; parent_of.count(link); ++steps) {
+      link = parent_of.at(link);
+      if (steps > parent_of.size()) {
+        throw InputError(doc.where(parent_joint.at(start)), "the joints form a loop through link '" + start +
+                                                                "': a URDF's joints must form a tree");
+      }
+    }
+  }
+}
+
 std::unique_ptr<RobotModel> loadUrdf(const RobotSource& source) {
   const std::string text = source.text.empty() ? readTextFile(source.file) : source.text;
   const XmlDocument doc(source.file, text);
   std::map<std::string, const TiXmlElement*> link_elements, joint_elements;
   validateXml(doc, link_elements, joint_elements);
+  requireKinematicTree(doc, joint_elements);
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   const ::urdf::ModelInterfaceSharedPtr model = ::urdf::parseURDF(text);
   if (!model || !model->getRoot()) {

@@ -84,6 +84,14 @@ TEST(YamlText, DuplicateKeysAtAnyDepthNameBothLines) {
   EXPECT_EQ(loadYamlText("a: {p: 1}\nb: {p: 1}\n", "x.yaml")["b"]["p"].as<int>(), 1);  // same key, other maps
 }
 
+TEST(YamlText, KeysThatAreNotNamesAreRefused) {  // fuzz_set found `bvp_solver={,: 1}` crashing
+  EXPECT_NE(
+      errorOf([] { loadYamlText("bvp_solver: {,: 1}\n", "x.yaml"); }).find("a key must be a non-empty name"),
+      std::string::npos);
+  EXPECT_NE(errorOf([] { loadYamlText("? [a, b]\n: 1\n", "x.yaml"); }).find("a key must be a non-empty name"),
+            std::string::npos);
+}
+
 TEST(YamlText, DeepNestingAndAliasBombsAreRefused) {
   const std::string deep = "a: " + std::string(100000, '[') + std::string(100000, ']') + "\n";
   EXPECT_NE(errorOf([&] { loadYamlText(deep, "deep.yaml"); }).find("deep.yaml:1: YAML nested more than 100"),

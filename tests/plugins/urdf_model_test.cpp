@@ -215,7 +215,20 @@ INSTANTIATE_TEST_SUITE_P(
             "no_geometry",
             "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"continuous\">"
             "<parent link=\"a\"/><child link=\"b\"/></joint></robot>",
-            "arm.urdf", "no link has <collision> geometry"}),
+            "arm.urdf", "no link has <collision> geometry"},
+        // found by fuzz_urdf: urdfdom leaks graphs that are not trees, so they are refused before it
+        BrokenUrdf{
+            "two_parents",
+            "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>\n"
+            "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>\n"
+            "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint></robot>",
+            "arm.urdf:3", "link 'c' is the child of joint 'j2' and of the joint at arm.urdf:2"},
+        BrokenUrdf{
+            "loop",
+            "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>\n"
+            "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+            "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint></robot>",
+            "arm.urdf:3", "the joints form a loop through link 'a'"}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace

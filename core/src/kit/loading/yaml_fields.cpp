@@ -34,7 +34,8 @@ void checkFlowNesting(const std::string& text, const std::string& where) {
   }
 }
 
-/** Refuses a key that appears twice in one map, at any depth, naming both lines. */
+/** Refuses a key that appears twice in one map, at any depth, naming both lines, and a key
+ *  that is not a non-empty name (null, a list, a map). */
 void checkUniqueKeys(const YAML::Node& node, const std::string& where, std::size_t& visits) {
   if (++visits > kMaxYamlNodes) {
     throw InputError(where, "more than " + std::to_string(kMaxYamlNodes) +
@@ -46,7 +47,11 @@ void checkUniqueKeys(const YAML::Node& node, const std::string& where, std::size
   if (!node.IsMap()) return;
   std::map<std::string, YAML::Mark> seen;
   for (auto it = node.begin(); it != node.end(); ++it) {
-    const std::string key = it->first.IsScalar() ? it->first.Scalar() : YAML::Dump(it->first);
+    if (!it->first.IsScalar() || it->first.Scalar().empty()) {  // the readers look keys up by name
+      throw InputError(at(where, it->first.Mark()),
+                       "a key must be a non-empty name, got '" + YAML::Dump(it->first) + "'");
+    }
+    const std::string key = it->first.Scalar();
     const auto [first, inserted] = seen.emplace(key, it->first.Mark());
     if (!inserted) {
       throw InputError(at(where, it->first.Mark()), "duplicate key '" + key + "' (first at line " +

@@ -1,0 +1,8 @@
+format_version: 1
+robot: ../good/two_link.yaml
+world: ../good/one_box.yaml
+start: [-90, 0]
+goal: [40, 10]
+plugins:
+  seed: straight_line
+  solver: none

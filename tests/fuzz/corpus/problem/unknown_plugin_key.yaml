@@ -1,0 +1,11 @@
+format_version: 1
+robot: ../good/two_link.yaml
+world: ../good/one_box.yaml
+start: [-90, 0]
+goal: [-10, 20]
+plugins:
+  seed: straight_line
+  solver: none
+seed_planner:
+  straight_line:
+    pionts: 10
