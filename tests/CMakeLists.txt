@@ -98,7 +98,8 @@ set(bad_input_cases
   "duplicate_world_key|${bad}/duplicate_world_key.yaml|duplicate_world_key_world.yaml:4:1: duplicate key 'bounds' .first at line 3."
   "robot_is_directory|${bad}/robot_is_directory.yaml|robot_is_directory.yaml:2:8: robot: .*good is a directory. a robot file was expected"
   "deep_nesting|${bad}/deep_nesting.yaml|deep_nesting.yaml:6: YAML nested more than 100 levels deep"
-  "not_utf8|${bad}/not_utf8.yaml|not_utf8.yaml:3: is not UTF-8 text")
+  "not_utf8|${bad}/not_utf8.yaml|not_utf8.yaml:3: is not UTF-8 text"
+  "broken_world_mesh|${bad}/spatial/broken_world_mesh.yaml|not_a_mesh.stl: cannot read the mesh")
 foreach(case IN LISTS bad_input_cases)
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)

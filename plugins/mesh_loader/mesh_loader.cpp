@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "varplan/kit/loading/input_file.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::mesh {
 namespace {
@@ -37,17 +38,23 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 }
 
 std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
-  if (!std::filesystem::exists(file)) throw std::runtime_error("mesh file not found: " + file.string());
+  // InputError (exit 2) for every fault of the file, wherever the mesh is referenced (URDF or world).
+  if (!std::filesystem::exists(file)) throw InputError("", "mesh file not found: " + file.string());
   detail::requireRegularFile(file, kMaxMeshFileBytes, "mesh file");  // no directory, FIFO or device
+  if (!scale.allFinite() || (scale.array() == 0.0).any())
+    throw InputError(file.string(), "the mesh scale must be finite and non-zero");
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr) {
-    throw std::runtime_error("cannot read mesh " + file.string() + ": " + importer.GetErrorString());
+    throw InputError(file.string(), std::string("cannot read the mesh: ") + importer.GetErrorString());
   }
   auto mesh = std::make_shared<TriangleMesh>();
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, *mesh);
-  if (mesh->triangles.empty()) throw std::runtime_error("mesh " + file.string() + " has no triangles");
+  if (mesh->triangles.empty()) throw InputError(file.string(), "the mesh has no triangles");
+  for (const Eigen::Vector3d& v : mesh->vertices) {
+    if (!v.allFinite()) throw InputError(file.string(), "the mesh has a vertex that is not a finite number");
+  }
   return mesh;
 }
 

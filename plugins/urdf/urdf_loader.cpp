@@ -10,6 +10,7 @@
 #include "mesh_loader.h"
 #include "srdf_reader.h"
 #include "urdf_model.h"
+#include "urdf_numbers.h"
 #include "varplan/kit/spatial/bounding_box.h"
 #include "varplan/plugin/errors.h"
 #include "xml_document.h"
@@ -117,32 +118,39 @@ fs::path resolveMesh(const std::string& uri, const fs::path& folder) {
   return folder / uri;
 }
 
+bool positiveFinite(double x) {
+  return x > 0.0 && std::isfinite(x);
+}
+
 Body toBody(const XmlDocument& doc, const TiXmlElement* link_element, const std::string& link,
             const ::urdf::Collision& collision, int index, double& radius) {
   Body body;
   body.name = link + "/" + (collision.name.empty() ? "collision" + std::to_string(index) : collision.name);
   body.pose = toIsometry(collision.origin);
   const std::string where = doc.where(link_element);
+  if (!body.pose.matrix().allFinite())
+    throw InputError(where, "link '" + link + "': the <collision> origin must be finite numbers");
   if (!collision.geometry) throw InputError(where, "link '" + link + "': <collision> without geometry");
   switch (collision.geometry->type) {
     case ::urdf::Geometry::BOX: {
       const auto& box = static_cast<const ::urdf::Box&>(*collision.geometry);
-      if (!(box.dim.x > 0 && box.dim.y > 0 && box.dim.z > 0))
-        throw InputError(where, "link '" + link + "': box sizes must be positive");
+      if (!(positiveFinite(box.dim.x) && positiveFinite(box.dim.y) && positiveFinite(box.dim.z)))
+        throw InputError(where, "link '" + link + "': box sizes must be positive finite numbers");
       body.shape = Box{{box.dim.x, box.dim.y, box.dim.z}};
       break;
     }
     case ::urdf::Geometry::SPHERE: {
       const auto& sphere = static_cast<const ::urdf::Sphere&>(*collision.geometry);
-      if (!(sphere.radius > 0))
-        throw InputError(where, "link '" + link + "': sphere radius must be positive");
+      if (!positiveFinite(sphere.radius))
+        throw InputError(where, "link '" + link + "': sphere radius must be a positive finite number");
       body.shape = Sphere{sphere.radius};
       break;
     }
     case ::urdf::Geometry::CYLINDER: {
       const auto& cylinder = static_cast<const ::urdf::Cylinder&>(*collision.geometry);
-      if (!(cylinder.radius > 0 && cylinder.length > 0))
-        throw InputError(where, "link '" + link + "': cylinder radius and length must be positive");
+      if (!(positiveFinite(cylinder.radius) && positiveFinite(cylinder.length)))
+        throw InputError(where,
+                         "link '" + link + "': cylinder radius and length must be positive finite numbers");
       body.shape = Cylinder{cylinder.radius, cylinder.length};
       break;
     }
@@ -249,6 +257,7 @@ std::map<std::string, int> addLinks(const XmlDocument& doc, const ::urdf::ModelI
       node.origin = toIsometry(joint->parent_to_joint_origin_transform);
       if (isMovable(joint->type))
         node.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z).normalized();
+
       node.kind = joint->type == ::urdf::Joint::PRISMATIC ? JointKind::Prismatic : JointKind::Revolute;
       const auto found = std::find(chosen.begin(), chosen.end(), joint);
       if (found != chosen.end()) {
@@ -334,12 +343,27 @@ void requireKinematicTree(const XmlDocument& doc, const std::map<std::string, co
   }
 }
 
+/** Joint origins and axes must be finite: urdfdom reads "nan" and "inf" as numbers. */
+void requireFiniteJoints(const XmlDocument& doc, const ::urdf::ModelInterface& model,
+                         const std::map<std::string, const TiXmlElement*>& joints) {
+  for (const auto& [name, joint] : model.joints_) {
+    const ::urdf::Pose& o = joint->parent_to_joint_origin_transform;
+    const Eigen::Matrix<double, 10, 1> values{o.position.x,  o.position.y, o.position.z, o.rotation.x,
+                                              o.rotation.y,  o.rotation.z, o.rotation.w, joint->axis.x,
+                                              joint->axis.y, joint->axis.z};
+    if (!values.allFinite())
+      throw InputError(doc.where(joints.at(name)),
+                       "joint '" + name + "': origin and axis must be finite numbers");
+  }
+}
+
 std::unique_ptr<RobotModel> loadUrdf(const RobotSource& source) {
   const std::string text = source.text.empty() ? readTextFile(source.file) : source.text;
   const XmlDocument doc(source.file, text);
   std::map<std::string, const TiXmlElement*> link_elements, joint_elements;
   validateXml(doc, link_elements, joint_elements);
   requireKinematicTree(doc, joint_elements);
+  validateNumbers(doc);
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   const ::urdf::ModelInterfaceSharedPtr model = ::urdf::parseURDF(text);
   if (!model || !model->getRoot()) {
@@ -347,6 +371,7 @@ std::unique_ptr<RobotModel> loadUrdf(const RobotSource& source) {
                      "urdfdom rejected the URDF (a link with no parent other than the root, "
                      "a cycle, or a malformed element)");
   }
+  requireFiniteJoints(doc, *model, joint_elements);
   const auto chosen = chooseJoints(*model, source);
   TreeSpec spec;
   const std::map<std::string, int> index = addLinks(doc, *model, link_elements, chosen, spec);

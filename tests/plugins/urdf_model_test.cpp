@@ -216,6 +216,15 @@ INSTANTIATE_TEST_SUITE_P(
             "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"continuous\">"
             "<parent link=\"a\"/><child link=\"b\"/></joint></robot>",
             "arm.urdf", "no link has <collision> geometry"},
+        BrokenUrdf{"infinite_size",
+                   replaced(armUrdf(), "<sphere radius=\"0.03\"/>", "<sphere radius=\"inf\"/>"), "arm.urdf:6",
+                   "<sphere radius> must be 1 positive finite number, got 'inf'"},
+        BrokenUrdf{"nan_collision_origin",
+                   replaced(armUrdf(), "<origin xyz=\"0 0 0.2\"/>", "<origin xyz=\"0 nan 0.2\"/>"),
+                   "arm.urdf:5", "<origin xyz> must be 3 finite numbers, got '0 nan 0.2'"},
+        BrokenUrdf{"nan_joint_origin",
+                   replaced(armUrdf(), "<origin xyz=\"0 0 0.5\"/>", "<origin xyz=\"0 0 nan\"/>"),
+                   "arm.urdf:8", "<origin xyz> must be 3 finite numbers, got '0 0 nan'"},
         // found by fuzz_urdf: urdfdom leaks graphs that are not trees, so they are refused before it
         BrokenUrdf{
             "two_parents",
