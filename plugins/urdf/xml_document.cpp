@@ -1,5 +1,6 @@
 #include "xml_document.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -7,8 +8,36 @@
 #include "varplan/plugin/errors.h"
 
 namespace varplan::urdf {
+namespace {
+
+constexpr int kMaxXmlNesting = 256;  // a URDF nests about 5 deep
+
+/** Refuses elements nested deeper than kMaxXmlNesting before TinyXML (and urdfdom's copy of it),
+ *  which recurse on them, can run out of stack. Tags inside comments count too: a scan that
+ *  tried to skip them could be fooled into missing real ones. */
+void checkXmlNesting(const std::string& text, const std::filesystem::path& file) {
+  int depth = 0, line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n') ++line;
+    if (text[i] != '<' || i + 1 >= text.size()) continue;
+    const char next = text[i + 1];
+    if (next == '/') {
+      depth = std::max(0, depth - 1);
+    } else if (next != '?' && next != '!') {
+      const std::size_t end = text.find('>', i);
+      if (end == std::string::npos || text[end - 1] != '/') ++depth;  // <x .../> closes itself
+    }
+    if (depth > kMaxXmlNesting) {
+      throw InputError(file.string() + ":" + std::to_string(line),
+                       "XML nested more than " + std::to_string(kMaxXmlNesting) + " elements deep");
+    }
+  }
+}
+
+}  // namespace
 
 XmlDocument::XmlDocument(const std::filesystem::path& file, const std::string& text) : file_(file) {
+  checkXmlNesting(text, file);
   document_.Parse(text.c_str());
   if (document_.Error()) {
     throw InputError(file.string() + ":" + std::to_string(document_.ErrorRow()) + ":" +

@@ -13,12 +13,13 @@ target_link_libraries(fuzz_urdf PRIVATE varplan_urdf_model)
 target_link_libraries(fuzz_moveit PRIVATE varplan_cli varplan_urdf_model)
 target_link_libraries(fuzz_result_json PRIVATE varplan_cli)
 
-# CI: each target replays its committed corpus, then fuzzes for a few seconds; a crash,
-# leak, timeout or runaway allocation fails the test and leaves the input in the build tree.
-set(VARPLAN_FUZZ_SECONDS 20 CACHE STRING "seconds each fuzz.* test fuzzes after its corpus")
+# CI: each target replays its committed corpus, then fuzzes VARPLAN_FUZZ_RUNS inputs from a
+# fixed seed (repeatable); a crash, leak, timeout or runaway allocation fails the test and
+# leaves the input in the build tree.
+set(VARPLAN_FUZZ_RUNS 20000 CACHE STRING "inputs each fuzz.* test tries after its corpus")
 foreach(name IN LISTS fuzz_targets)
   add_test(NAME fuzz.${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:fuzz_${name}>
             ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_BINARY_DIR}/found/${name}
-            ${VARPLAN_FUZZ_SECONDS})
+            ${VARPLAN_FUZZ_RUNS})
 endforeach()

@@ -189,6 +189,14 @@ TEST_P(BrokenUrdfs, NameTheFileTheLineAndTheProblem) {
   }
 }
 
+/** A robot element holding `depth` nested <a> elements. */
+std::string nestedXml(int depth) {
+  std::string text = "<robot name=\"r\">";
+  for (int i = 0; i < depth; ++i) text += "<a>";
+  for (int i = 0; i < depth; ++i) text += "</a>";
+  return text + "</robot>";
+}
+
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   text.replace(text.find(from), from.size(), to);
   return text;
@@ -225,6 +233,7 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenUrdf{"nan_joint_origin",
                    replaced(armUrdf(), "<origin xyz=\"0 0 0.5\"/>", "<origin xyz=\"0 0 nan\"/>"),
                    "arm.urdf:8", "<origin xyz> must be 3 finite numbers, got '0 0 nan'"},
+        BrokenUrdf{"deep_nesting", nestedXml(100000), "arm.urdf:1", "XML nested more than 256 elements deep"},
         // found by fuzz_urdf: urdfdom leaks graphs that are not trees, so they are refused before it
         BrokenUrdf{
             "two_parents",
