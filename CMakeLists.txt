@@ -37,6 +37,9 @@ if(VARPLAN_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "VARPLAN_BUILD_FUZZERS needs clang (CXX=clang++-16), not ${CMAKE_CXX_COMPILER_ID}")
   endif()
+  if(VARPLAN_BUILD_TESTS OR VARPLAN_BUILD_BENCHMARKS)  # the fuzz build has only the reader plugins
+    message(FATAL_ERROR "VARPLAN_BUILD_FUZZERS needs -DVARPLAN_BUILD_TESTS=OFF -DVARPLAN_BUILD_BENCHMARKS=OFF")
+  endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # as for VARPLAN_SANITIZE, above
