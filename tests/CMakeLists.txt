@@ -29,6 +29,7 @@ add_executable(varplan_tests
   core/path_checker_test.cpp
   core/path_utils_test.cpp
   core/planar_geometry_test.cpp
+  core/plugin_faults_test.cpp
   core/plugin_registry_test.cpp
   core/input_file_test.cpp
   core/problem_loader_test.cpp

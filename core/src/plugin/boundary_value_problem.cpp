@@ -1,5 +1,8 @@
 #include "varplan/plugin/boundary_value_problem.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace varplan {
 
 BoundaryValueProblem::~BoundaryValueProblem() = default;
@@ -17,7 +20,14 @@ BvpResult BvpSolver::solve(const BoundaryValueProblem& problem, const Eigen::Mat
   BvpOptions limited = options;
   const double limit = parameters.has("time_limit") ? parameters.getDouble("time_limit") : 0.0;
   if (limit > 0.0) limited.termination = options.termination.withDeadline(limit);
-  return doSolve(problem, initial, limited, parameters);
+  BvpResult result = doSolve(problem, initial, limited, parameters);
+  if (result.Z.rows() != initial.rows() || result.Z.cols() != initial.cols() || !result.Z.allFinite()) {
+    throw std::runtime_error("the BVP solver returned a mesh solution of " + std::to_string(result.Z.rows()) +
+                             " x " + std::to_string(result.Z.cols()) + " values, not all finite or not the " +
+                             std::to_string(initial.rows()) + " x " + std::to_string(initial.cols()) +
+                             " it was given");
+  }
+  return result;
 }
 
 ParameterSpec BvpSolver::timeLimitParameter() {

@@ -1,6 +1,7 @@
 #include "varplan/plugin/collision_backend.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,6 +26,11 @@ DistanceResult CollisionBackend::distance(const Configuration& q, bool with_grad
   validate(q);
   DistanceResult result = doDistance(robot_.linkPoses(q));
   if (with_gradient) result.gradient = distanceGradient(robot_, q, result);
+  // A plugin's fault, never to be read as "far away": NaN compares false with every floor.
+  if (std::isnan(result.distance) || (with_gradient && !result.gradient.allFinite())) {
+    throw std::runtime_error("collision backend '" + name() +
+                             "' returned a distance or gradient that is not a number");
+  }
   return result;
 }
 
