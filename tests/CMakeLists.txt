@@ -131,6 +131,8 @@ foreach(limit IN ITEMS "variational.mesh_points=100000000|variational.mesh_point
   add_test(NAME bad_input.limit.${name} COMMAND ${expect} 2 "${pattern}"
     $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set ${setting})
 endforeach()
+add_test(NAME bad_input.name_too_long COMMAND ${expect} 2 "robot: .* cannot read the robot file: File name too long"
+  $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set robot=aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa.yaml)
 add_test(NAME bad_input.limit.max_step_negative COMMAND ${expect} 2 "--max-step: must be a positive number"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --max-step -1)
 add_test(NAME bad_input.limit.max_step_tiny COMMAND ${expect} 2 "the path would have more than 1000000 points"

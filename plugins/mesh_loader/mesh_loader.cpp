@@ -39,7 +39,8 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 
 std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
   // InputError (exit 2) for every fault of the file, wherever the mesh is referenced (URDF or world).
-  if (!std::filesystem::exists(file)) throw InputError("", "mesh file not found: " + file.string());
+  std::error_code error;  // the overload that cannot throw (a name too long, say)
+  if (!std::filesystem::exists(file, error)) throw InputError("", "mesh file not found: " + file.string());
   detail::requireRegularFile(file, kMaxMeshFileBytes, "mesh file");  // no directory, FIFO or device
   if (!scale.allFinite() || (scale.array() == 0.0).any())
     throw InputError(file.string(), "the mesh scale must be finite and non-zero");

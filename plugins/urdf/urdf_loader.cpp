@@ -109,8 +109,9 @@ fs::path resolveMesh(const std::string& uri, const fs::path& folder) {
     const std::string name = rest.substr(0, slash);
     const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
     for (fs::path dir = fs::absolute(folder); !dir.empty(); dir = dir.parent_path()) {
-      if (dir.filename() == name && fs::exists(dir / inside)) return dir / inside;
-      if (fs::exists(dir / name / inside)) return dir / name / inside;
+      std::error_code error;  // the overloads that cannot throw
+      if (dir.filename() == name && fs::exists(dir / inside, error)) return dir / inside;
+      if (fs::exists(dir / name / inside, error)) return dir / name / inside;
       if (dir == dir.parent_path()) break;
     }
     return folder / inside;

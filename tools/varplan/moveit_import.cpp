@@ -121,7 +121,9 @@ std::vector<double> forRobot(const fs::path& file, const YAML::Node& where,
 }
 
 std::string relativePath(const fs::path& target, const fs::path& from_folder) {
-  return fs::relative(fs::absolute(target), fs::absolute(from_folder)).string();
+  std::error_code error;  // the overload that cannot throw; on an error the path stays absolute
+  const fs::path relative = fs::relative(fs::absolute(target), fs::absolute(from_folder), error);
+  return error || relative.empty() ? fs::absolute(target).string() : relative.string();
 }
 
 /** One world line per primitive, poses composed; counts them in out.objects. */

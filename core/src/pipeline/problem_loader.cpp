@@ -166,7 +166,8 @@ void readMultiStart(const detail::Fields& doc, MultiStartOptions& options) {
 /** Fails at `key` unless the file it names is a regular file varplan may read. */
 void requireInputFile(const detail::Fields& doc, const std::string& key, const fs::path& file,
                       const std::string& noun) {
-  if (!fs::exists(file)) doc.fail(key, noun + " not found: " + file.string());
+  std::error_code error;  // no throwing overload: a name too long is an input error, not a crash
+  if (!fs::exists(file, error) && !error) doc.fail(key, noun + " not found: " + file.string());
   try {
     detail::requireRegularFile(file, detail::kMaxInputFileBytes, noun);
   } catch (const InputError& error) {

@@ -87,7 +87,8 @@ Shape readShape(const detail::Fields& object, const std::string& kind, const std
     object.allowOnly({"name", "shape", "file", "scale", "xyz", "rpy"});
     Mesh mesh;
     mesh.file = folder / object.string("file");
-    if (!std::filesystem::exists(mesh.file))
+    std::error_code error;  // the overload that cannot throw (a name too long, say)
+    if (!std::filesystem::exists(mesh.file, error))
       object.fail("file", "mesh file not found: " + mesh.file.string());
     if (object.has("scale")) {
       const std::vector<double> scale = object.numbers("scale");
