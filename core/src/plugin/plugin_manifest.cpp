@@ -2,9 +2,11 @@
 
 #include <array>
 #include <cstdint>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "varplan/kit/loading/input_file.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan {
 namespace {
@@ -93,16 +95,11 @@ std::optional<PluginManifest> parseManifest(const std::string& text) {
 }
 
 std::optional<PluginManifest> readManifestFor(const std::filesystem::path& library) {
-  const std::filesystem::path file = manifestPathFor(library);
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error)) return std::nullopt;
-  const std::uintmax_t size = std::filesystem::file_size(file, error);
-  if (error || size > kLargestManifest) return std::nullopt;
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) return std::nullopt;
-  return parseManifest(text.str());
+  try {  // absent, unreadable or oversized: no manifest, the library is loaded to learn it
+    return parseManifest(detail::readInputText(manifestPathFor(library), kLargestManifest));
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace varplan
