@@ -20,6 +20,12 @@ foreach(broken broken_abi not_a_plugin throwing)
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/broken_plugins CXX_VISIBILITY_PRESET hidden)
 endforeach()
 
+# Seed planners that abort or hang, on a plugin path of their own, for the bench survival test.
+add_library(varplan_plugin_faulty_planner MODULE fixtures/faulty_planner_plugin.cpp)
+target_link_libraries(varplan_plugin_faulty_planner PRIVATE varplan_core)
+set_target_properties(varplan_plugin_faulty_planner PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins CXX_VISIBILITY_PRESET hidden)
+
 add_executable(varplan_tests
   conformance/robot_model_conformance.cpp
   conformance/collision_backend_conformance.cpp
@@ -180,6 +186,13 @@ add_test(NAME cli.multi_start_json COMMAND sh -c "$<TARGET_FILE:varplan> plan ${
 # A small benchmark so that it never rots: one problem, one seed, the default pipelines
 # (the paper's, OMPL alone and OMPL-seeded, the straight line with the smooth penalty).
 add_test(NAME cli.bench_smoke COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --rows ${CMAKE_CURRENT_BINARY_DIR}/bench_rows.jsonl | grep -c '| six_link_five_obstacles | .* | 1/1 |' | grep -qx 4")
+# A run that aborts or hangs costs its row, never the bench: the rows after it still run.
+add_test(NAME cli.bench_survives_aborting_and_hanging_runs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_survives_test.sh $<TARGET_FILE:varplan>
+          ${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/survival_rows.jsonl)
+set_tests_properties(cli.bench_survives_aborting_and_hanging_runs PROPERTIES TIMEOUT 120)
+add_dependencies(varplan_tests varplan_plugin_faulty_planner)
 # The audit backend differs from the planning one, and the formatters over bench rows run.
 add_test(NAME cli.bench_audit_backend COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --pipelines sbl --backend planar_polygon --audit-backend fcl --rows ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl > /dev/null && grep '\"audit_backend\":\"fcl\"' ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl | grep -q '\"status\":\"success\"'")
 add_test(NAME tools.seed_benchmark_formatter COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/seed-benchmark.py --varplan $<TARGET_FILE:varplan> --seeds 2 ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml | grep -q '| six_link_five_obstacles | 6 | 2/2 |'")

@@ -2,8 +2,11 @@
 // its ends, a collision backend that returns NaN, a BVP solver that returns garbage.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <limits>
 
+#include "planar_polygon_backend.h"
 #include "support/installed_plugins.h"
 #include "varplan/pipeline/planner.h"
 #include "varplan/pipeline/variational.h"
@@ -77,6 +80,59 @@ TEST(PluginFaults, ABackendReturningNanIsAnErrorNamingIt) {
     FAIL() << "no error";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("collision backend 'nan_backend' returned"), std::string::npos);
+  }
+}
+
+/** The planar polygon backend until its n-th query, which throws. */
+class FailingMidwayBackend final : public CollisionBackend {
+ public:
+  FailingMidwayBackend(const RobotModel& robot, const World& world, const CollisionOptions& options,
+                       long fail_at)
+      : CollisionBackend(robot, world, options), exact_(robot, world, options), fail_at_(fail_at) {}
+  std::string name() const override { return "fails_midway"; }
+
+ protected:
+  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const override {
+    if (++calls_ == fail_at_) throw std::runtime_error("lost its BVH");
+    return exact_.distanceAt(link_poses);
+  }
+
+ private:
+  planar_polygon::PlanarPolygonBackend exact_;
+  long fail_at_;
+  mutable std::atomic<long> calls_{0};
+};
+
+/** The installed plugins plus fails_midway, which throws at its fail_at-th query. */
+PluginRegistry registryFailingAt(long fail_at) {
+  PluginRegistry registry;
+  registry.loadFrom(PluginRegistry::defaultSearchPath());
+  registry.addCollisionBackend(
+      "fails_midway", "throws at its n-th query",
+      [fail_at](const RobotModel& robot, const World& world, const CollisionOptions& options) {
+        return std::make_unique<FailingMidwayBackend>(robot, world, options, fail_at);
+      });
+  return registry;
+}
+
+TEST(PluginFaults, ABackendThrowingMidPlanEndsAsAnErrorNamingIt) {
+  // The default pipeline needs about 10^4 queries on this six-link problem: faults spread over
+  // them (the end checks, the seed planner, the shortener, the relaxation, the certification)
+  // are each an error, never a success.
+  const Problem problem = loadProblem(VARPLAN_PROBLEMS_DIR "/planar/six_link_five_obstacles.yaml",
+                                      {"plugins.collision=fails_midway"});
+  const PluginRegistry never = registryFailingAt(std::numeric_limits<long>::max());
+  ASSERT_EQ(plan(problem, never).status, PlanStatus::Success);
+  for (long fail_at : {1L, 2L, 10L, 100L, 1000L, 3000L, 6000L, 9000L}) {
+    const PluginRegistry registry = registryFailingAt(fail_at);
+    try {
+      plan(problem, registry);
+      ADD_FAILURE() << "no error when the backend fails at query " << fail_at;
+    } catch (const std::runtime_error& error) {
+      EXPECT_NE(std::string(error.what()).find("collision backend 'fails_midway' failed: lost its BVH"),
+                std::string::npos)
+          << error.what();
+    }
   }
 }
 

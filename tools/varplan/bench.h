@@ -28,6 +28,7 @@ struct BenchRun {
   Pipeline pipeline;
   std::vector<std::string> sets;  ///< every --set of the run: bench's, the pipeline's, the seed's
   int seed = 1;
+  double timeout_s = 600.0;  ///< wall seconds before the child is killed and the row says "timeout"
 };
 
 /** The backend that audits every path of one problem, whoever produced it. */
@@ -38,7 +39,8 @@ struct Auditor {
 
 /** Runs `varplan plan` in a child process and returns its row: exit code, wall time, peak
  *  memory, the result's stage figures, and the audit of its path ("collides" when the audit
- *  refuses a path its planner called a success). */
+ *  refuses a path its planner called a success). A child killed by a signal gives the status
+ *  "signal N (NAME)"; one still running after run.timeout_s is killed: "timeout". */
 nlohmann::json runInChild(const BenchRun& run, const std::filesystem::path& self,
                           const std::filesystem::path& scratch, const Auditor& auditor);
 

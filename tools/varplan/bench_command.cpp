@@ -21,9 +21,10 @@ struct BenchArguments {
   std::string pipelines = "default,paper,ompl:RRTConnect+simplifyMax,straight+smooth";
   std::vector<std::string> custom;  ///< NAME=key=value;key=value
   int seeds = 5;
-  std::string backend;        ///< one collision backend for every run and the audit; empty: each problem's
-  std::string audit_backend;  ///< the backend that audits every path; empty: the runs' own
-  double time_limit = 0.0;    ///< seed_planner.time_limit for every run; 0: the problems'
+  std::string backend;         ///< one collision backend for every run and the audit; empty: each problem's
+  std::string audit_backend;   ///< the backend that audits every path; empty: the runs' own
+  double time_limit = 0.0;     ///< seed_planner.time_limit for every run; 0: the problems'
+  double run_timeout = 600.0;  ///< wall seconds before a run is killed ("timeout")
   std::vector<std::string> sets;
   std::string rows;
   std::string summary;
@@ -73,7 +74,7 @@ int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
       names.push_back(fs::path(file).stem().string());
       for (const Pipeline& pipeline : pipelines) {
         for (int seed = 1; seed <= args.seeds; ++seed) {
-          BenchRun run{file, names.back(), pipeline, shared, seed};
+          BenchRun run{file, names.back(), pipeline, shared, seed, args.run_timeout};
           run.sets.insert(run.sets.end(), pipeline.second.begin(), pipeline.second.end());
           run.sets.push_back("seed_planner.rng_seed=" + std::to_string(seed));
           rows.push_back(runInChild(run, self, scratch, auditor));
@@ -103,12 +104,16 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("problems", args->problems, "problem YAML files");
   cmd->add_option("--pipelines", args->pipelines, "comma-separated built-in pipelines (see --list)");
   cmd->add_option("--pipeline", args->custom, "a custom pipeline NAME=key=value;key=value (repeatable)");
-  cmd->add_option("--seeds", args->seeds, "RNG seeds 1..N per problem and pipeline (default 5)");
+  cmd->add_option("--seeds", args->seeds, "RNG seeds 1..N per problem and pipeline (default 5)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--backend", args->backend, "one collision backend for every run and the audit");
   cmd->add_option(
       "--audit-backend", args->audit_backend,
       "audit every path with this backend instead of the runs' (a path it refuses counts as 'collides')");
   cmd->add_option("--time-limit", args->time_limit, "seed_planner.time_limit (s) for every run");
+  cmd->add_option("--run-timeout", args->run_timeout,
+                  "wall seconds before a run is killed and counted as 'timeout' (default 600)")
+      ->check(CLI::Range(1e-3, 1e7));
   cmd->add_option("--set", args->sets, "override a problem key in every run")->take_all();
   cmd->add_option("--rows", args->rows, "write one JSON line per run here");
   cmd->add_option("--summary", args->summary, "also write the Markdown summary here");

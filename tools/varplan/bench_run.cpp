@@ -7,7 +7,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <cstring>
 #include <fstream>
+#include <mutex>
+#include <thread>
 
 #include "varplan/bench.h"
 #include "varplan/path_audit.h"
@@ -22,11 +27,39 @@ namespace fs = std::filesystem;
 
 struct Spawned {
   int code = 127;
+  int signal = 0;           ///< the signal that ended the child; 0: it exited
+  bool timed_out = false;   ///< the watchdog killed it
   double max_rss_mb = 0.0;  ///< the child's peak resident memory
 };
 
-/** Runs argv with stdout and stderr discarded. */
-Spawned spawn(const std::vector<std::string>& argv) {
+/** Kills pid with SIGKILL unless it has ended within timeout_s: waits without reaping (so the
+ *  pid cannot be reused under the watchdog), then reaps. Returns whether it was killed. */
+bool waitWithDeadline(pid_t pid, double timeout_s) {
+  std::mutex mutex;
+  std::condition_variable ended;
+  bool done = false;
+  bool killed = false;
+  std::thread watchdog([&] {
+    std::unique_lock lock(mutex);
+    if (!ended.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return done; })) {
+      kill(pid, SIGKILL);
+      killed = true;
+    }
+  });
+  siginfo_t info{};
+  while (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) != 0 && errno == EINTR) {
+  }
+  {
+    const std::lock_guard lock(mutex);
+    done = true;
+  }
+  ended.notify_one();
+  watchdog.join();
+  return killed;
+}
+
+/** Runs argv with stdout and stderr discarded, killed after timeout_s. */
+Spawned spawn(const std::vector<std::string>& argv, double timeout_s) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -38,10 +71,25 @@ Spawned spawn(const std::vector<std::string>& argv) {
   const int failed = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (failed != 0) return {};
+  Spawned spawned;
+  spawned.timed_out = waitWithDeadline(pid, timeout_s);
   int status = 0;
   rusage usage{};
   wait4(pid, &status, 0, &usage);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, double(usage.ru_maxrss) / 1024.0};
+  spawned.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  spawned.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  spawned.max_rss_mb = double(usage.ru_maxrss) / 1024.0;
+  return spawned;
+}
+
+/** What a child that wrote no result status says: its exit code, its signal or the timeout. */
+std::string childStatus(const Spawned& child) {
+  if (child.timed_out) return "timeout";
+  if (child.signal != 0) {
+    const char* name = sigabbrev_np(child.signal);
+    return "signal " + std::to_string(child.signal) + " (SIG" + (name ? name : "?") + ")";
+  }
+  return "exit " + std::to_string(child.code);
 }
 
 /** The child's result, or an empty object when it wrote none (it crashed or was killed). */
@@ -104,13 +152,13 @@ nlohmann::json runInChild(const BenchRun& run, const fs::path& self, const fs::p
   std::vector<std::string> argv{self.string(), "plan", run.file, "--quiet", "--json", json.string()};
   for (const std::string& s : run.sets) argv.insert(argv.end(), {"--set", s});
   const auto start = std::chrono::steady_clock::now();
-  const Spawned child = spawn(argv);
+  const Spawned child = spawn(argv, run.timeout_s);
   const double wall = secondsSince(start);
   const nlohmann::json result = readJson(json);
   nlohmann::json row{
       {"problem", run.problem}, {"file", run.file}, {"pipeline", run.pipeline.first}, {"seed", run.seed},
       {"exit", child.code},     {"wall_s", wall},   {"max_rss_mb", child.max_rss_mb}};
-  const std::string plan_status = result.value("status", std::string("exit ") + std::to_string(child.code));
+  const std::string plan_status = child.timed_out ? "timeout" : result.value("status", childStatus(child));
   row["plan_status"] = plan_status;
   row["audit_backend"] = auditor.scene.collision_plugin;
   std::string status = plan_status;

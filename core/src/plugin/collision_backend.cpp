@@ -1,5 +1,7 @@
 #include "varplan/plugin/collision_backend.h"
 
+#include "varplan/plugin/errors.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -22,21 +24,40 @@ void CollisionBackend::validate(const Configuration& q) const {
   if (!q.allFinite()) throw std::invalid_argument(name() + ": configuration is not finite");
 }
 
+/** Runs a plugin's query; a fault it throws comes out naming the backend (exit 3 says whose). */
+template <typename Query>
+auto namingFaults(const CollisionBackend& backend, Query&& query) {
+  try {
+    return query();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& fault) {
+    throw std::runtime_error("collision backend '" + backend.name() + "' failed: " + fault.what());
+  }
+}
+
+DistanceResult CollisionBackend::distanceAt(const std::vector<Eigen::Isometry3d>& link_poses) const {
+  DistanceResult result = namingFaults(*this, [&] { return doDistance(link_poses); });
+  // A plugin's fault, never to be read as "far away": NaN compares false with every floor.
+  if (std::isnan(result.distance)) {
+    throw std::runtime_error("collision backend '" + name() + "' returned a distance that is not a number");
+  }
+  return result;
+}
+
 DistanceResult CollisionBackend::distance(const Configuration& q, bool with_gradient) const {
   validate(q);
-  DistanceResult result = doDistance(robot_.linkPoses(q));
+  DistanceResult result = distanceAt(robot_.linkPoses(q));
   if (with_gradient) result.gradient = distanceGradient(robot_, q, result);
-  // A plugin's fault, never to be read as "far away": NaN compares false with every floor.
-  if (std::isnan(result.distance) || (with_gradient && !result.gradient.allFinite())) {
-    throw std::runtime_error("collision backend '" + name() +
-                             "' returned a distance or gradient that is not a number");
+  if (with_gradient && !result.gradient.allFinite()) {
+    throw std::runtime_error("collision backend '" + name() + "' returned a gradient that is not a number");
   }
   return result;
 }
 
 bool CollisionBackend::inCollision(const Configuration& q) const {
   validate(q);
-  return doInCollision(robot_.linkPoses(q));
+  return namingFaults(*this, [&] { return doInCollision(robot_.linkPoses(q)); });
 }
 
 std::string CollisionBackend::approximationOf(const Shape&) const {

@@ -56,6 +56,9 @@ class CollisionBackend {
   DistanceResult distance(const Configuration& q, bool with_gradient = false) const;
   /** \brief Whether any checked pair touches or overlaps (distance <= 0). */
   bool inCollision(const Configuration& q) const;
+  /** \brief distance() given link poses already computed (robot().linkPoses(q)), without the
+   *  gradient: lets one backend wrap another, and callers that hold the poses reuse them. */
+  DistanceResult distanceAt(const std::vector<Eigen::Isometry3d>& link_poses) const;
 
   const RobotModel& robot() const { return robot_; }
   const World& world() const { return world_; }
