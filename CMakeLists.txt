@@ -12,6 +12,7 @@ endif()
 
 option(VARPLAN_WERROR "Treat compiler warnings as errors" OFF)
 option(VARPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VARPLAN_SANITIZE_THREAD "Build with ThreadSanitizer; only the tests that run threads" OFF)
 option(VARPLAN_BUILD_TESTS "Build the tests" ON)
 option(VARPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(VARPLAN_BUILD_FUZZERS "Build the libFuzzer targets (clang only; instruments everything)" OFF)
@@ -31,6 +32,14 @@ if(VARPLAN_SANITIZE)
   # Eigen's allocation the same as the system libraries'.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(VARPLAN_SANITIZE_THREAD)
+  if(VARPLAN_SANITIZE OR VARPLAN_BUILD_FUZZERS)
+    message(FATAL_ERROR "VARPLAN_SANITIZE_THREAD cannot be combined with AddressSanitizer builds")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 if(VARPLAN_BUILD_FUZZERS)

@@ -26,7 +26,35 @@ target_link_libraries(varplan_plugin_faulty_planner PRIVATE varplan_core)
 set_target_properties(varplan_plugin_faulty_planner PROPERTIES PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins CXX_VISIBILITY_PRESET hidden)
 
-add_executable(varplan_tests
+# The tests that run threads: multi-start's pool, the registry's lazy loading, the bench's
+# watchdog. They are all a ThreadSanitizer build (VARPLAN_SANITIZE_THREAD) builds and runs.
+# Multi-start through the CLI (two threads): alternatives and the per-run table in the JSON.
+add_test(NAME cli.multi_start_json COMMAND sh -c "$<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/two_classes.yaml --quiet | grep -q '\"alternatives\": \\[' ")
+
+# A small benchmark so that it never rots: one problem, one seed, the default pipelines
+# (the paper's, OMPL alone and OMPL-seeded, the straight line with the smooth penalty).
+add_test(NAME cli.bench_smoke COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --rows ${CMAKE_CURRENT_BINARY_DIR}/bench_rows.jsonl | grep -c '| six_link_five_obstacles | .* | 1/1 |' | grep -qx 4")
+# A run that aborts or hangs costs its row, never the bench: the rows after it still run.
+add_test(NAME cli.bench_survives_aborting_and_hanging_runs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_survives_test.sh $<TARGET_FILE:varplan>
+          ${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/survival_rows.jsonl)
+set_tests_properties(cli.bench_survives_aborting_and_hanging_runs PROPERTIES TIMEOUT 120)
+# The audit backend differs from the planning one, and the formatters over bench rows run.
+add_test(NAME cli.bench_audit_backend COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --pipelines sbl --backend planar_polygon --audit-backend fcl --rows ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl > /dev/null && grep '\"audit_backend\":\"fcl\"' ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl | grep -q '\"status\":\"success\"'")
+set(thread_test_sources core/multi_start_test.cpp core/plugin_registry_test.cpp)
+if(VARPLAN_SANITIZE_THREAD)
+  add_executable(varplan_thread_tests ${thread_test_sources})
+  target_include_directories(varplan_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(varplan_thread_tests PRIVATE ${test_defs})
+  target_link_libraries(varplan_thread_tests PRIVATE varplan_core GTest::gtest_main)
+  add_dependencies(varplan_thread_tests varplan_plugin_broken_abi varplan_plugin_not_a_plugin
+    varplan_plugin_throwing varplan_plugin_faulty_planner varplan_plugins varplan)
+  gtest_discover_tests(varplan_thread_tests DISCOVERY_TIMEOUT 120)
+  return()
+endif()
+
+add_executable(varplan_tests ${thread_test_sources}
   conformance/robot_model_conformance.cpp
   conformance/collision_backend_conformance.cpp
   conformance/seed_planner_conformance.cpp
@@ -36,10 +64,10 @@ add_executable(varplan_tests
   core/path_utils_test.cpp
   core/planar_geometry_test.cpp
   core/plugin_faults_test.cpp
-  core/plugin_registry_test.cpp
   core/input_file_test.cpp
   core/problem_loader_test.cpp
   plugins/convex_distance_test.cpp
+  plugins/distance_property_test.cpp
   plugins/planar_chain_test.cpp
   plugins/planar_polygon_backend_test.cpp
   plugins/sbl_test.cpp
@@ -48,7 +76,6 @@ add_executable(varplan_tests
   core/variational_test.cpp
   core/push_out_test.cpp
   core/smooth_penalty_test.cpp
-  core/multi_start_test.cpp
   cli/bundled_problems_test.cpp
   cli/cli_json_test.cpp
   cli/moveit_import_test.cpp)
@@ -58,7 +85,7 @@ target_link_libraries(varplan_tests PRIVATE
   varplan_planar_chain_model varplan_planar_polygon_backend varplan_sbl_planner varplan_urdf_model varplan_cli
   GTest::gtest_main)
 add_dependencies(varplan_tests varplan_plugin_broken_abi varplan_plugin_not_a_plugin varplan_plugin_throwing
-  varplan_plugins)
+  varplan_plugin_faulty_planner  varplan_plugins)
 gtest_discover_tests(varplan_tests DISCOVERY_TIMEOUT 60)
 
 # The shape of the code (docs/architecture.md): no function over 60 lines, core includes no
@@ -180,21 +207,6 @@ if(VARPLAN_BUILD_BENCHMARKS)
   add_dependencies(spatial_distance_benchmark varplan_plugins)
 endif()
 
-# Multi-start through the CLI: alternatives and the per-run table in the JSON.
-add_test(NAME cli.multi_start_json COMMAND sh -c "$<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/two_classes.yaml --quiet | grep -q '\"alternatives\": \\[' ")
-
-# A small benchmark so that it never rots: one problem, one seed, the default pipelines
-# (the paper's, OMPL alone and OMPL-seeded, the straight line with the smooth penalty).
-add_test(NAME cli.bench_smoke COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --rows ${CMAKE_CURRENT_BINARY_DIR}/bench_rows.jsonl | grep -c '| six_link_five_obstacles | .* | 1/1 |' | grep -qx 4")
-# A run that aborts or hangs costs its row, never the bench: the rows after it still run.
-add_test(NAME cli.bench_survives_aborting_and_hanging_runs
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_survives_test.sh $<TARGET_FILE:varplan>
-          ${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml
-          ${CMAKE_CURRENT_BINARY_DIR}/survival_rows.jsonl)
-set_tests_properties(cli.bench_survives_aborting_and_hanging_runs PROPERTIES TIMEOUT 120)
-add_dependencies(varplan_tests varplan_plugin_faulty_planner)
-# The audit backend differs from the planning one, and the formatters over bench rows run.
-add_test(NAME cli.bench_audit_backend COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --pipelines sbl --backend planar_polygon --audit-backend fcl --rows ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl > /dev/null && grep '\"audit_backend\":\"fcl\"' ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl | grep -q '\"status\":\"success\"'")
 add_test(NAME tools.seed_benchmark_formatter COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/seed-benchmark.py --varplan $<TARGET_FILE:varplan> --seeds 2 ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml | grep -q '| six_link_five_obstacles | 6 | 2/2 |'")
 add_test(NAME bad_input.unknown_shortener COMMAND ${expect} 2 "--set plugins.shortener=shortcat: unknown shortener plugin 'shortcat'. available: shortcut"
   $<TARGET_FILE:varplan> plan ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --quiet --set plugins.shortener=shortcat)

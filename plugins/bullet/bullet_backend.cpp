@@ -59,6 +59,23 @@ std::unique_ptr<btConvexHullShape> hull(const std::vector<Eigen::Vector3d>& poin
   return shape;
 }
 
+/** The farthest point of a shape's margin-free core along a world direction. */
+Eigen::Vector3d support(const btConvexShape& shape, const btTransform& pose,
+                        const Eigen::Vector3d& direction) {
+  const btVector3 local = pose.getBasis().transpose() * toBullet(direction);
+  return toEigen(pose * shape.localGetSupportingVertexWithoutMargin(local));
+}
+
+/** A distance no larger than the true one between the cores: their gap along n (pointing
+ *  from b to a), which every separating direction bounds from below. Bullet's GJK stops
+ *  when a support point lies within 1 cm of an earlier one (GJK_DUPLICATED_EPS is a squared
+ *  length, 1e-4), which overstates mesh hulls' distances by tens of micrometres; measured on
+ *  the Panda in tests/plugins/distance_property_test.cpp. */
+double separationAlong(const btConvexShape& a, const btTransform& ta, const btConvexShape& b,
+                       const btTransform& tb, const Eigen::Vector3d& n) {
+  return n.dot(support(a, ta, -n)) - n.dot(support(b, tb, n));
+}
+
 }  // namespace
 
 BulletBackend::BulletBackend(const RobotModel& robot, const World& world, const CollisionOptions& options)
@@ -122,7 +139,12 @@ PairDistance BulletBackend::pairDistance(int geometry_a, const Eigen::Isometry3d
     const Eigen::Vector3d wa = toEigen(core.witnesses[0]), wb = toEigen(core.witnesses[1]);
     const Eigen::Vector3d gap = wa - wb;
     out.normal = gap.norm() > 0.0 ? Eigen::Vector3d(gap.normalized()) : Eigen::Vector3d::Zero();
-    out.distance = core.distance - a.core_offset - b.core_offset;
+    // GJK's distance is an upper bound; the gap along its direction is a lower one.
+    const double core_distance =
+        out.normal.isZero()
+            ? core.distance
+            : std::min<double>(core.distance, separationAlong(*a.shape, ta, *b.shape, tb, out.normal));
+    out.distance = core_distance - a.core_offset - b.core_offset;
     if (out.distance > 0.0) {
       out.point_a = wa - a.core_offset * out.normal;
       out.point_b = wb + b.core_offset * out.normal;

@@ -82,6 +82,42 @@ Aabb FclBackend::addGeometry(const SolidShape& shape) {
   return box;
 }
 
+namespace {
+
+PairDistance signedDistance(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_a,
+                            const fcl::CollisionGeometryd* b, const Eigen::Isometry3d& pose_b) {
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  request.enable_signed_distance = true;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::DistanceResultd result;
+  fcl::distance(a, pose_a, b, pose_b, request, result);
+  PairDistance out;
+  out.distance = std::min(result.min_distance, 0.0);
+  out.point_a = result.nearest_points[0];
+  out.point_b = result.nearest_points[1];
+  const Eigen::Vector3d out_of_overlap = out.point_b - out.point_a;
+  if (out_of_overlap.norm() > 0.0) out.normal = out_of_overlap.normalized();
+  return out;
+}
+
+PairDistance contactWithoutDepth(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_a,
+                                 const fcl::CollisionGeometryd* b, const Eigen::Isometry3d& pose_b) {
+  // FCL 0.7 has no depth for BVH (mesh) pairs: report the contact.
+  PairDistance out;
+  out.distance = 0.0;
+  out.depth_known = false;
+  fcl::CollisionRequestd contact_request(1, true);
+  fcl::CollisionResultd contact_result;
+  fcl::collide(a, pose_a, b, pose_b, contact_request, contact_result);
+  if (contact_result.numContacts() > 0) {
+    out.point_a = out.point_b = contact_result.getContact(0).pos;
+  }
+  return out;
+}
+
+}  // namespace
+
 PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                                       const Eigen::Isometry3d& pose_b) const {
   const auto* a = geometries_[std::size_t(geometry_a)].get();
@@ -111,30 +147,14 @@ PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& p
     return out;
   }
   if (!is_mesh_[std::size_t(geometry_a)] && !is_mesh_[std::size_t(geometry_b)]) {
-    // Overlap of convex solids: libccd's signed distance knows the depth.
-    fcl::DistanceRequestd signed_request;
-    signed_request.enable_nearest_points = true;
-    signed_request.enable_signed_distance = true;
-    signed_request.gjk_solver_type = fcl::GST_LIBCCD;
-    fcl::DistanceResultd signed_result;
-    fcl::distance(a, pose_a, b, pose_b, signed_request, signed_result);
-    out.distance = std::min(signed_result.min_distance, 0.0);
-    out.point_a = signed_result.nearest_points[0];
-    out.point_b = signed_result.nearest_points[1];
-    const Eigen::Vector3d out_of_overlap = out.point_b - out.point_a;
-    if (out_of_overlap.norm() > 0.0) out.normal = out_of_overlap.normalized();
-    return out;
+    // Overlap of convex solids: libccd's signed distance knows the depth, except where its
+    // EPA meets a degenerate face and throws (found by tests/plugins/distance_property_test).
+    try {
+      return signedDistance(a, pose_a, b, pose_b);
+    } catch (const std::exception&) {
+    }
   }
-  // A mesh overlaps: FCL 0.7 has no depth for BVH pairs; report the contact.
-  out.distance = 0.0;
-  out.depth_known = false;
-  fcl::CollisionRequestd contact_request(1, true);
-  fcl::CollisionResultd contact_result;
-  fcl::collide(a, pose_a, b, pose_b, contact_request, contact_result);
-  if (contact_result.numContacts() > 0) {
-    out.point_a = out.point_b = contact_result.getContact(0).pos;
-  }
-  return out;
+  return contactWithoutDepth(a, pose_a, b, pose_b);
 }
 
 bool FclBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,

@@ -18,7 +18,8 @@ namespace varplan::fcl_backend {
  *
  * Separated pairs: fcl::distance with the GST_INDEP GJK solver (libccd's overestimates
  * box-box distances, ../shared/notes/dependencies.md). Overlapping pairs of primitives
- * and convex prisms: libccd's signed distance gives the depth; pairs with a mesh have no
+ * and convex prisms: libccd's signed distance gives the depth (where its EPA fails on a
+ * degenerate face, the pair reports 0 with depth_known false); pairs with a mesh have no
  * depth in FCL 0.7 and report 0 (depth_known false) with a contact point. Meshes are
  * triangle surfaces, exact for separation. */
 class FclBackend final : public PartBackend {

@@ -2,6 +2,7 @@
 // An independent check of planar paths for tests: its own forward kinematics and
 // its own overlap test (edge crossings and containment), sampled densely. It shares
 // no code with the planar_polygon backend or the certified PathChecker.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -91,6 +92,62 @@ inline bool collidesIndependently(const planar_chain::ChainSpec& spec, const Wor
     }
   }
   return false;
+}
+
+inline double pointSegmentDistance(const Pt& p, const Pt& a, const Pt& b) {
+  const Pt ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+/** Distance between two polygons' boundaries: the least over edge pairs (0 if any cross). */
+inline double boundaryDistance(const std::vector<Pt>& a, const std::vector<Pt>& b) {
+  double least = INFINITY;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Pt &a0 = a[i], &a1 = a[(i + 1) % a.size()];
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const Pt &b0 = b[j], &b1 = b[(j + 1) % b.size()];
+      if (properOrTouchingCross(a0, a1, b0, b1)) return 0.0;
+      least = std::min({least, pointSegmentDistance(a0, b0, b1), pointSegmentDistance(a1, b0, b1),
+                        pointSegmentDistance(b0, a0, a1), pointSegmentDistance(b1, a0, a1)});
+    }
+  }
+  return least;
+}
+
+/** The least distances over the pairs collidesIndependently() tests, by brute force over
+ *  polygon edges: to obstacles and bounds, and between the robot's own links (padding, which
+ *  inflates every robot body, counts once in the first and twice in the second). */
+struct IndependentDistance {
+  double environment = INFINITY;
+  double self = INFINITY;
+  bool overlapping = false;  ///< some pair overlaps: the distances are then meaningless
+
+  /** The least distance with every robot body grown by padding. */
+  double padded(double padding) const { return std::min(environment - padding, self - 2 * padding); }
+  bool collides(double padding) const { return overlapping || padded(padding) <= 0.0; }
+};
+
+inline IndependentDistance distanceIndependently(const planar_chain::ChainSpec& spec, const World& world,
+                                                 const Eigen::VectorXd& q) {
+  IndependentDistance out;
+  const auto links = linkRectangles(spec, q);
+  auto pair = [&out](const std::vector<Pt>& a, const std::vector<Pt>& b, double& least) {
+    if (polygonsOverlap(a, b)) out.overlapping = true;
+    least = std::min(least, boundaryDistance(a, b));
+  };
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    for (const Body& body : world.obstacles)
+      pair(links[i], std::get<Polygon>(body.shape).vertices, out.environment);
+    for (std::size_t j = i + 2; j < links.size(); ++j) pair(links[i], links[j], out.self);
+    if (!world.bounds) continue;
+    for (const Pt& p : links[i]) {  // a convex body's nearest point to a box's walls is a vertex
+      const double gap = std::min((p - world.bounds->min).minCoeff(), (world.bounds->max - p).minCoeff());
+      if (gap <= 0.0) out.overlapping = true;
+      out.environment = std::min(out.environment, gap);
+    }
+  }
+  return out;
 }
 
 /** Dense sampling of a path: no joint moves more than max_step (radians) between samples. */
