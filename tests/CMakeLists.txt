@@ -60,6 +60,7 @@ add_executable(varplan_tests ${thread_test_sources}
   conformance/seed_planner_conformance.cpp
   conformance/bvp_solver_conformance.cpp
   conformance/path_shortener_conformance.cpp
+  core/adversarial_certificate_test.cpp
   core/path_checker_test.cpp
   core/path_utils_test.cpp
   core/planar_geometry_test.cpp

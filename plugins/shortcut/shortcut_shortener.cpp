@@ -132,8 +132,11 @@ std::vector<ParameterSpec> shortcutParameters() {
 
 ShortenerResult ShortcutShortener::doShorten(const ShortenerRequest& request) {
   ShortenerResult result;
-  ShortenerRequest limited = request;
-  limited.termination = request.termination.withDeadline(request.parameters.getDouble("time_limit"));
+  const Termination termination =
+      request.termination.withDeadline(request.parameters.getDouble("time_limit"));
+  const PathChecker checker = request.checker.withStop(termination);
+  const ShortenerRequest limited{checker,          request.path, request.parameters,
+                                 request.rng_seed, termination,  request.clearance};
   result.path = Shortcutter(limited, result).run();
   return result;
 }

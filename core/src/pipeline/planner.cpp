@@ -64,12 +64,14 @@ Scene sceneStage(const Problem& problem, const PluginRegistry& registry, PlanRes
 bool seedStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
                const Scene& scene, const PlanOptions& options, PlanResult& result, Path& seed_path) {
   std::unique_ptr<SeedPlanner> planner = registry.createSeedPlanner(problem.plugins.seed);
-  SeedPlannerRequest request{*scene.checker,
+  const Termination termination(problem.time_limit, options.cancel);
+  const PathChecker limited = scene.checker->withStop(termination);  // no edge outlasts the limit
+  SeedPlannerRequest request{limited,
                              toInternal(problem, *scene.robot, problem.start, "start"),
                              toInternal(problem, *scene.robot, problem.goal, "goal"),
                              resolved.seed_parameters,
                              problem.rng_seed,
-                             Termination(problem.time_limit, options.cancel)};
+                             termination};
   request.accept_colliding_guess =
       problem.variational.potential == PotentialKind::Smooth && optimizes(problem);
   progress(options, "seed: running " + problem.plugins.seed);

@@ -6,6 +6,7 @@
 
 #include "varplan/plugin/collision_backend.h"
 #include "varplan/plugin/robot_model.h"
+#include "varplan/plugin/termination.h"
 
 namespace varplan {
 
@@ -33,6 +34,12 @@ class PathChecker {
 
   const RobotModel& robot() const { return robot_; }
   const CollisionBackend& backend() const { return backend_; }
+
+  /** \brief The same checker, whose continuous checks end when `stop` says so: a segment
+   *  still unresolved then is refused (not certified) and a segment distance keeps the bound
+   *  it has. The pipeline hands seed planners one bound by seed_planner.time_limit, so a
+   *  single long edge cannot outlast the limit. */
+  PathChecker withStop(const Termination& stop) const;
 
   double distance(const Configuration& q) const;
   /** \brief Within the joint limits and collision-free (distance > 0). */
@@ -63,6 +70,8 @@ class PathChecker {
   static constexpr double kRelTolerance = 1e-3;  ///< ... or 1e-3 relative
   /** Evaluations per segment before a check gives up refining (bound stays certified). */
   static constexpr std::size_t kMaxEvaluationsPerSegment = 2'000'000;
+  /** Evaluations between two looks at the stop condition (a clock read each). */
+  static constexpr std::size_t kEvaluationsPerStopCheck = 16;
 
  private:
   double sweepRate(const Configuration& a, const Configuration& b) const;
@@ -70,6 +79,7 @@ class PathChecker {
   const RobotModel& robot_;
   const CollisionBackend& backend_;
   Eigen::VectorXd sweep_bounds_;
+  Termination stop_;  ///< none unless withStop() set one
 };
 
 }  // namespace varplan
