@@ -102,7 +102,13 @@ add_test(NAME docs.plan_in_code COMMAND plan_in_code)
 
 # Bad input through the real binary: exit code 2 and a message naming file, line and cause.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_input)
-set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.sh)
+# Each case also within bounds: 30 s and 512 MB (the sanitizers' shadow memory and slowdown
+# get more).
+set(expect_script ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.py)
+set(expect ${Python3_EXECUTABLE} ${expect_script})
+if(VARPLAN_SANITIZE)
+  set(expect ${CMAKE_COMMAND} -E env VARPLAN_EXPECT_MB=4096 VARPLAN_EXPECT_SECONDS=300 ${expect})
+endif()
 set(bad_input_cases
   "missing_problem_file|${bad}/no_such_file.yaml|no_such_file.yaml: file not found"
   "bad_yaml|${bad}/bad_yaml.yaml|bad_yaml.yaml:5:5: invalid YAML"
@@ -134,7 +140,9 @@ set(bad_input_cases
   "robot_is_directory|${bad}/robot_is_directory.yaml|robot_is_directory.yaml:2:8: robot: .*good is a directory. a robot file was expected"
   "deep_nesting|${bad}/deep_nesting.yaml|deep_nesting.yaml:6: YAML nested more than 100 levels deep"
   "not_utf8|${bad}/not_utf8.yaml|not_utf8.yaml:3: is not UTF-8 text"
-  "broken_world_mesh|${bad}/spatial/broken_world_mesh.yaml|not_a_mesh.stl: cannot read the mesh")
+  "broken_world_mesh|${bad}/spatial/broken_world_mesh.yaml|not_a_mesh.stl: cannot read the mesh"
+  "too_many_links|${bad}/too_many_links.yaml|too_many_links_robot.yaml:3:17: planar_chain.link_lengths: has 300 links. at most 256 are supported"
+  "urdf_too_many_links|${bad}/spatial/urdf_too_many_links.yaml|too_many_links.urdf:3: the robot has 1100 links. at most 1024 are supported")
 foreach(case IN LISTS bad_input_cases)
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)
@@ -171,6 +179,20 @@ add_test(NAME bad_input.limit.max_step_negative COMMAND ${expect} 2 "--max-step:
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --max-step -1)
 add_test(NAME bad_input.limit.max_step_tiny COMMAND ${expect} 2 "the path would have more than 1000000 points"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --max-step 1e-9)
+# The band of the relaxation's Jacobian is estimated before it is allocated (plan only: check
+# does not relax).
+add_test(NAME bad_input.plan.jacobian_too_large COMMAND ${expect} 2
+  "jacobian_too_large.yaml:13:16: variational.mesh_points: the relaxation's Jacobian would need 2739 MiB .399800 unknowns, bandwidth 299.. the limit is 1024 MiB"
+  $<TARGET_FILE:varplan> plan ${bad}/jacobian_too_large.yaml --quiet)
+# A mesh file over the size limit (a sparse 129 MiB file, made at test time) is refused
+# before it is read.
+set(huge ${CMAKE_CURRENT_BINARY_DIR}/huge_mesh)
+add_test(NAME bad_input.mesh_file_too_large COMMAND sh -c "mkdir -p ${huge} && \
+  sed 's/not_a_mesh.stl/huge.stl/' ${bad}/spatial/broken_mesh_world.yaml > ${huge}/world.yaml && \
+  cp ${bad}/spatial/arm.urdf ${bad}/spatial/broken_world_mesh.yaml ${huge}/ && \
+  sed -i 's/broken_mesh_world.yaml/world.yaml/' ${huge}/broken_world_mesh.yaml && \
+  truncate -s 129M ${huge}/huge.stl && \
+  ${Python3_EXECUTABLE} ${expect_script} 2 'huge.stl: is 135266304 bytes. the largest mesh file varplan reads is 134217728 bytes' $<TARGET_FILE:varplan> check ${huge}/broken_world_mesh.yaml")
 add_test(NAME bad_input.weights_count COMMAND ${expect} 2 "--set variational.weights=.1, 2, 3.: variational.weights has 3 entries"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set "variational.weights=[1, 2, 3]")
 

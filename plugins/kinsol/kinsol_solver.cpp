@@ -21,8 +21,6 @@
 namespace varplan {
 namespace {
 
-constexpr double kMaxDenseBytes = 1024.0 * 1024.0 * 1024.0;  // the dense Jacobian, at most
-
 std::string flagName(long flag) {
   char* name = KINGetReturnFlagName(flag);  // malloc'd by SUNDIALS
   std::string out = name ? name : "unknown";
@@ -150,7 +148,7 @@ class KinsolSolver final : public BvpSolver {
     const FdeLayout layout(problem);
     const bool band = parameters.getString("linear_solver") == "band";
     const double dense_bytes = 8.0 * double(layout.unknowns()) * double(layout.unknowns());
-    if (!band && dense_bytes > kMaxDenseBytes) {  // checked before allocating, not after
+    if (!band && dense_bytes > kMaxJacobianBytes) {  // checked before allocating, not after
       throw InputError("bvp_solver.kinsol.linear_solver",
                        "dense would need " + std::to_string(std::llround(dense_bytes / (1 << 20))) +
                            " MiB for " + std::to_string(layout.unknowns()) +

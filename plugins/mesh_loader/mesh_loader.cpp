@@ -15,13 +15,29 @@
 namespace varplan::mesh {
 namespace {
 
-constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{512} << 20;  // far above any robot mesh
+// Far above any robot's collision mesh (the bundled robots' largest is 2.2 MB, 44,000 triangles),
+// and small enough that reading one stays within a few hundred MB.
+constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{128} << 20;
+constexpr std::size_t kMaxMeshVertices = 4'000'000;
+constexpr std::size_t kMaxMeshTriangles = 4'000'000;
+
+/** Refuses a mesh that grows past the limits: a scene graph can instance one mesh many times. */
+void requireWithinLimits(const TriangleMesh& mesh, std::size_t more_vertices, std::size_t more_triangles) {
+  if (mesh.vertices.size() + more_vertices > kMaxMeshVertices ||
+      mesh.triangles.size() + more_triangles > kMaxMeshTriangles) {
+    throw InputError("", "the mesh has more than " + std::to_string(kMaxMeshVertices) + " vertices or " +
+                             std::to_string(kMaxMeshTriangles) + " triangles");
+  }
+}
 
 void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
              const Eigen::Vector3d& scale, TriangleMesh& out) {
   const aiMatrix4x4 transform = parent * node.mTransformation;
   for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    if (node.mMeshes[m] >= scene.mNumMeshes)
+      throw InputError("", "a node names a mesh the file does not hold");
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    requireWithinLimits(out, mesh.mNumVertices, mesh.mNumFaces);
     const int offset = static_cast<int>(out.vertices.size());
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D p = transform * mesh.mVertices[v];
@@ -30,6 +46,10 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      for (unsigned i = 0; i < 3; ++i) {
+        if (face.mIndices[i] >= mesh.mNumVertices)
+          throw InputError("", "a face names a vertex the mesh lacks");
+      }
       out.triangles.push_back(
           {offset + int(face.mIndices[0]), offset + int(face.mIndices[1]), offset + int(face.mIndices[2])});
     }
@@ -51,7 +71,11 @@ std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& file, cons
     throw InputError(file.string(), std::string("cannot read the mesh: ") + importer.GetErrorString());
   }
   auto mesh = std::make_shared<TriangleMesh>();
-  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, *mesh);
+  try {
+    collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, *mesh);
+  } catch (const InputError& error) {
+    throw InputError(file.string(), error.message());
+  }
   if (mesh->triangles.empty()) throw InputError(file.string(), "the mesh has no triangles");
   for (const Eigen::Vector3d& v : mesh->vertices) {
     if (!v.allFinite()) throw InputError(file.string(), "the mesh has a vertex that is not a finite number");

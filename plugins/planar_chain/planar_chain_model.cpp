@@ -110,6 +110,10 @@ std::unique_ptr<RobotModel> loadPlanarChain(const RobotSource& source) {
   spec.base = Eigen::Vector2d(base[0], base[1]);
   spec.link_lengths = chain.numbers("link_lengths");
   if (spec.link_lengths.empty()) chain.fail("link_lengths", "needs at least one link");
+  if (spec.link_lengths.size() > std::size_t(kMaxRobotJoints)) {
+    chain.fail("link_lengths", "has " + std::to_string(spec.link_lengths.size()) + " links; at most " +
+                                   std::to_string(kMaxRobotJoints) + " are supported");
+  }
   for (double length : spec.link_lengths) {
     if (!(length > 0.0)) chain.fail("link_lengths", "every link length must be positive");
   }

@@ -47,6 +47,10 @@ void validateXml(const XmlDocument& doc, std::map<std::string, const TiXmlElemen
     const std::string name = requiredAttribute(doc, link, "name");
     if (!links.emplace(name, link).second) throw InputError(doc.where(link), "duplicate link '" + name + "'");
   }
+  if (links.size() > std::size_t(kMaxRobotLinks)) {
+    throw InputError(doc.where(robot), "the robot has " + std::to_string(links.size()) + " links; at most " +
+                                           std::to_string(kMaxRobotLinks) + " are supported");
+  }
   static const std::set<std::string> types{"revolute", "continuous", "prismatic",
                                            "fixed",    "floating",   "planar"};
   for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint;

@@ -83,6 +83,28 @@ TEST_F(PathCheckerTest, PathDistanceIsTheLeastOverSegments) {
   EXPECT_TRUE(checker_->pathFree(path));
 }
 
+TEST_F(PathCheckerTest, AStoppedCheckerRefusesWhatItCannotFinish) {
+  // A free segment (the folded elbow under the post) needs more than a few evaluations to
+  // certify; once the stop condition holds, the limited checker refuses it and a segment
+  // distance keeps a bound that is still below the true one.
+  const Eigen::Vector2d a(0, deg(100)), b(deg(90), deg(100));
+  ASSERT_TRUE(checker_->segmentFree(a, b));
+  CancelToken cancelled;
+  cancelled.cancel();
+  const PathChecker stopped = checker_->withStop(Termination(0.0, &cancelled));
+  EXPECT_FALSE(stopped.segmentFree(a, b));
+  const ContinuousDistance certified = checker_->segmentDistance(a, b);
+  const ContinuousDistance cut_short = stopped.segmentDistance(a, b);
+  EXPECT_LE(cut_short.evaluations, PathChecker::kEvaluationsPerStopCheck + 2);
+  EXPECT_LT(cut_short.evaluations, certified.evaluations);
+  EXPECT_LE(cut_short.lower_bound, certified.lower_bound);
+  // Not stopped: the same answers as the checker it came from.
+  CancelToken never;
+  const PathChecker running = checker_->withStop(Termination(0.0, &never));
+  EXPECT_TRUE(running.segmentFree(a, b));
+  EXPECT_EQ(running.segmentDistance(a, b).lower_bound, certified.lower_bound);
+}
+
 TEST(PathCheckerLimits, OutsideTheLimitsIsInvalid) {
   auto chain = makeChain({5, 5}, 2.0, {{-1, 1}, {-1, 1}});
   planar_polygon::PlanarPolygonBackend backend(*chain, World{}, {});

@@ -175,7 +175,12 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
     result.status = PlanStatus::NoSeed;
     result.message = "seed planner " + problem.plugins.seed + " returned a path that is not certified free";
   } else {
-    improveStage(problem, registry, resolved, scene, options, result, seed);
+    try {
+      improveStage(problem, registry, resolved, scene, options, result, seed);
+    } catch (const InputError& error) {  // a limit a stage meets names its key: say where it is set
+      if (error.where().find(':') != std::string::npos) throw;
+      throw InputError(locate(problem, error.where()), error.where() + ": " + error.message());
+    }
   }
   reportClearance(problem, scene, result);
   return result;

@@ -69,6 +69,11 @@ Scene buildScene(const Problem& problem, const PluginRegistry& registry) {
   scene.robot_plugin = selected.robot;
   scene.collision_plugin = selected.collision;
   scene.robot = registry.createRobotModel(selected.robot, problem.robot, locate(problem, "plugins.robot"));
+  if (scene.robot->dof() > kMaxRobotJoints) {  // for robot plugins that do not check it themselves
+    throw InputError(problem.robot.file.string(), "the robot has " + std::to_string(scene.robot->dof()) +
+                                                      " moving joints; at most " +
+                                                      std::to_string(kMaxRobotJoints) + " are supported");
+  }
   CollisionOptions options;
   options.padding = problem.padding;
   scene.backend = registry.createCollisionBackend(selected.collision, *scene.robot, problem.world, options,

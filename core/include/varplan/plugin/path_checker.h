@@ -71,7 +71,7 @@ class PathChecker {
   /** Evaluations per segment before a check gives up refining (bound stays certified). */
   static constexpr std::size_t kMaxEvaluationsPerSegment = 2'000'000;
   /** Evaluations between two looks at the stop condition (a clock read each). */
-  static constexpr std::size_t kEvaluationsPerStopCheck = 16;
+  static constexpr std::size_t kEvaluationsPerStopCheck = 4;
 
  private:
   double sweepRate(const Configuration& a, const Configuration& b) const;

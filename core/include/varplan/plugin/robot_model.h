@@ -12,6 +12,12 @@
 
 namespace varplan {
 
+/** \brief The most joints and links a robot may have (a robot file beyond them is invalid
+ *  input): well above any hyper-redundant chain of the literature, and small enough that
+ *  the per-link work (self-collision pairs, mesh x joints unknowns) stays bounded. */
+inline constexpr int kMaxRobotJoints = 256;
+inline constexpr int kMaxRobotLinks = 1024;
+
 /** \brief Where a robot model is read from, with the problem's robot options. */
 struct RobotSource {
   std::filesystem::path file;  ///< the robot file (also names errors and anchors relative paths)

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
+
+#include "varplan/plugin/errors.h"
 
 namespace varplan {
 namespace {
@@ -50,11 +53,26 @@ std::optional<Eigen::MatrixXd> admissibleStep(const BoundaryValueProblem& proble
   return candidate;
 }
 
+/** The band of the Jacobian (what a direct solver stores at least, and the band LU exactly)
+ *  must fit in kMaxJacobianBytes: checked before anything of that size is allocated. */
+void requireJacobianFits(const FdeLayout& layout) {
+  const double bytes = 8.0 * double(layout.unknowns()) *
+                       (2.0 * double(layout.lowerBandwidth()) + double(layout.upperBandwidth()) + 1.0);
+  if (bytes <= kMaxJacobianBytes) return;
+  throw InputError("variational.mesh_points",
+                   "the relaxation's Jacobian would need " + std::to_string(std::llround(bytes / (1 << 20))) +
+                       " MiB (" + std::to_string(layout.unknowns()) + " unknowns, bandwidth " +
+                       std::to_string(layout.lowerBandwidth()) + "); the limit is " +
+                       std::to_string(std::llround(kMaxJacobianBytes / (1 << 20))) +
+                       " MiB: use fewer mesh points or a robot with fewer joints");
+}
+
 }  // namespace
 
 BvpResult relax(const BoundaryValueProblem& problem, const Eigen::MatrixXd& initial,
                 const BvpOptions& options, const StepFunction& step) {
   const FdeLayout layout(problem);
+  requireJacobianFits(layout);
   BvpResult result;
   result.Z = initial;
   if (!problem.admissible(initial)) {

@@ -11,6 +11,10 @@
 
 namespace varplan {
 
+/** \brief The most memory the Jacobian's band may take; relax() refuses larger problems
+ *  (InputError at variational.mesh_points) before allocating. */
+inline constexpr double kMaxJacobianBytes = 1024.0 * 1024.0 * 1024.0;
+
 /** \brief What a step function sees: the problem, the unknowns and the equation scaling. */
 struct RelaxationState {
   const BoundaryValueProblem& problem;

@@ -1,0 +1,3 @@
+# No obstacles, bounds far beyond the 100-link chain.
+bounds: [-200, -200, 200, 200]
+polygons: []
