@@ -45,12 +45,13 @@ double PathChecker::sweepRate(const Configuration& a, const Configuration& b) co
 }
 
 bool PathChecker::segmentFree(const Configuration& a, const Configuration& b) const {
+  if (stop_.shouldStop()) return false;  // not even the ends' distances once time is out
   return segmentFree(a, distance(a), b, distance(b));
 }
 
 bool PathChecker::segmentFree(const Configuration& a, double da, const Configuration& b, double db,
                               double clearance) const {
-  if (da <= clearance || db <= clearance) return false;
+  if (da <= clearance || db <= clearance || stop_.shouldStop()) return false;
   const double rate = sweepRate(a, b);
   // First in, first out: every midpoint of one level before the next (bisection order).
   std::deque<Interval> pending{{0.0, da, 1.0, db}};
