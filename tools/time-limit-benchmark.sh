@@ -20,7 +20,9 @@ for robot in ur5:ur5_robotiq85/ur5 panda:panda/panda; do
       --srdf "$stem.srdf" -o "$work/${name}_${kind}.yaml" > /dev/null
   done
 done
-"$varplan" bench "$work"/*.yaml --seeds "$seeds" --backend fcl --audit-backend bullet --time-limit "$limit" \
+problems=()
+for file in "$work"/*.yaml; do [[ $file == *.world.yaml ]] || problems+=("$file"); done
+"$varplan" bench "${problems[@]}" --seeds "$seeds" --backend fcl --audit-backend bullet --time-limit "$limit" \
   --pipelines sbl,ompl:RRTConnect --quiet --rows "$work/rows.jsonl" \
   --pipeline 'rrt_long_edges=plugins.seed=ompl;seed_planner.ompl.planner=RRT;seed_planner.ompl.range=50;plugins.solver=none;plugins.shortener=none' \
   > /dev/null
