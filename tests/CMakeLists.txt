@@ -216,6 +216,9 @@ add_test(NAME bad_input.sbl_start_in_collision COMMAND ${expect} 2 "start_in_col
 add_test(NAME bad_input.sbl_nonpositive_rho COMMAND ${expect} 2 "--set seed_planner.sbl.rho=0: seed_planner.sbl.rho: must be > 0 rad, got 0"
   $<TARGET_FILE:varplan> plan ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --quiet
   --set plugins.seed=sbl --set seed_planner.sbl.rho=0)
+add_test(NAME bad_input.sbl_milestones_memory COMMAND ${expect} 2 "--set seed_planner.sbl.max_milestones=10000000: the milestones would need about 2441 MiB for 12 joints. the limit is 2048 MiB"
+  $<TARGET_FILE:varplan> plan ${PROJECT_SOURCE_DIR}/problems/planar/twelve_link_four_obstacles.yaml --quiet
+  --set plugins.seed=sbl --set seed_planner.sbl.max_milestones=10000000)
 add_test(NAME sbl.no_path_is_exit_one COMMAND ${expect} 1 "no_seed: seed planner sbl found no path .milestone_limit"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/separate_components.yaml)
 if(VARPLAN_BUILD_BENCHMARKS)

@@ -12,7 +12,8 @@
 namespace varplan::sbl {
 namespace {
 
-constexpr std::int64_t kDefaultMaxMilestones = 20000;  // n: the contract's example value
+constexpr std::int64_t kDefaultMaxMilestones = 20000;            // n: the contract's example value
+constexpr double kMaxMilestoneBytes = 2048.0 * 1024.0 * 1024.0;  // the trees at their budget, at most
 // 30 degrees: with 15 the trees of 10-DOF chains rarely came within rho of each other
 // (SBL found paths for 5 and 6 of 8 seeds on the bundled 8- and 10-DOF cases, 8 of 8 with 30).
 constexpr double kDefaultRho = 30.0 * std::numbers::pi / 180.0;
@@ -332,7 +333,24 @@ std::vector<int> projectionJoints(const RobotModel& robot) {
   return joints;
 }
 
+namespace {
+
+/** The milestones' memory at the budget, estimated (each: its configuration, its node with a
+ *  child list, its grid entry) and refused above kMaxMilestoneBytes before the search starts. */
+void requireMilestonesFit(const SeedPlannerRequest& request) {
+  const double per_milestone = 8.0 * double(request.start.size()) + 160.0;
+  const double bytes = per_milestone * double(request.parameters.getInt("max_milestones"));
+  if (bytes <= kMaxMilestoneBytes) return;
+  throw InputError(request.parameters.where("max_milestones"),
+                   "the milestones would need about " + std::to_string(std::llround(bytes / (1 << 20))) +
+                       " MiB for " + std::to_string(request.start.size()) + " joints; the limit is " +
+                       std::to_string(std::llround(kMaxMilestoneBytes / (1 << 20))) + " MiB");
+}
+
+}  // namespace
+
 SeedResult SblPlanner::doPlan(const SeedPlannerRequest& request) {
+  requireMilestonesFit(request);
   statistics_ = {};
   return Search(request, statistics_).run();
 }
