@@ -193,7 +193,8 @@ TEST(SpatialDistanceProperty, BulletsHullsNeverAboveFclsMeshesOnThePanda) {
       ++separated;
       worst_above = std::max(worst_above, hulls - exact);
       largest_hull_gap = std::max(largest_hull_gap, exact - hulls);
-      ASSERT_LE(hulls, exact + kTolerance) << kind << " q " << q.transpose() << fcl->describe(fcl->distance(q)) << " | " << bullet->describe(bullet->distance(q));
+      ASSERT_LE(hulls, exact + kTolerance)
+          << kind << " q " << q.transpose() << ": " << bullet->describe(bullet->distance(q));
     }
   }
   std::cout << "Panda, fcl vs bullet: " << separated << " separated, " << colliding
