@@ -154,6 +154,9 @@ endforeach()
 add_test(NAME bad_input.import_moveit.broken_scene COMMAND ${expect} 2 "broken_scene.yaml:4:20: primitive type 'cone' is not supported"
   $<TARGET_FILE:varplan> import-moveit ${bad}/spatial/broken_scene.yaml ${bad}/spatial/request.yaml
   --robot ${bad}/spatial/arm.urdf -o ${CMAKE_CURRENT_BINARY_DIR}/never_written.yaml)
+add_test(NAME bad_input.import_moveit.negative_dimension COMMAND ${expect} 2 "negative_dimension_scene.yaml:5:44: primitive dimensions must be positive"
+  $<TARGET_FILE:varplan> import-moveit ${bad}/spatial/negative_dimension_scene.yaml ${bad}/spatial/request.yaml
+  --robot ${bad}/spatial/arm.urdf -o ${CMAKE_CURRENT_BINARY_DIR}/never_written.yaml)
 add_test(NAME bad_input.compare_backends.unknown_backend COMMAND ${expect} 2 "--backends: unknown collision plugin 'ode'"
   $<TARGET_FILE:varplan> compare-backends ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml --backends fcl,ode)
 add_test(NAME bad_input.set_argument COMMAND ${expect} 2 "--set variational.c2=oops: variational.c2: expected a number"

@@ -35,6 +35,15 @@ std::vector<double> numbers(const fs::path& file, const YAML::Node& node, std::s
   return values;
 }
 
+/** A primitive's dimensions: `count` sizes, each positive (a negative or zero size is no solid). */
+std::vector<double> dimensions(const fs::path& file, const YAML::Node& node, std::size_t count) {
+  const std::vector<double> values = numbers(file, node, count);
+  for (double value : values) {
+    if (!(value > 0.0)) throw InputError(at(file, node), "primitive dimensions must be positive");
+  }
+  return values;
+}
+
 Eigen::Isometry3d readPose(const fs::path& file, const YAML::Node& pose) {
   const std::vector<double> p = numbers(file, need(file, pose, "position"), 3);
   const std::vector<double> q = numbers(file, need(file, pose, "orientation"), 4);  // x, y, z, w
@@ -79,12 +88,12 @@ std::string objectLine(const fs::path& file, const std::string& name, const YAML
   const YAML::Node dims = need(file, primitive, "dimensions");
   std::string line = "  - {name: " + YAML::Dump(YAML::Node(name)) + ", shape: ";
   if (type == "box") {
-    line += "box, size: " + list(numbers(file, dims, 3));
+    line += "box, size: " + list(dimensions(file, dims, 3));
   } else if (type == "cylinder") {
-    const std::vector<double> d = numbers(file, dims, 2);  // [height, radius]
+    const std::vector<double> d = dimensions(file, dims, 2);  // [height, radius]
     line += "cylinder, radius: " + number(d[1]) + ", length: " + number(d[0]);
   } else if (type == "sphere") {
-    line += "sphere, radius: " + number(numbers(file, dims, 1)[0]);
+    line += "sphere, radius: " + number(dimensions(file, dims, 1)[0]);
   } else {
     throw InputError(at(file, primitive),
                      "primitive type '" + type + "' is not supported (box, cylinder, sphere)");
