@@ -16,6 +16,12 @@ class StraightLinePlanner final : public SeedPlanner {
     SeedResult result;
     result.milestones = 2;
     const ContinuousDistance clearance = request.checker.segmentDistance(request.start, request.goal);
+    if (!(clearance.lower_bound > 0.0) && !clearance.collides() && !request.accept_colliding_guess &&
+        request.termination.shouldStop()) {
+      result.status = SeedStatus::TimeLimit;  // the check was cut short: neither free nor blocked
+      result.message = "the time limit ended the straight segment's check";
+      return result;
+    }
     if (clearance.collides() && !request.accept_colliding_guess) {
       result.status = SeedStatus::Infeasible;
       result.message = "the straight segment from start to goal collides (distance " +

@@ -75,6 +75,26 @@ TEST_P(SeedPlannerConformance, ACancelledSearchReturnsNoPath) {
   EXPECT_TRUE(result.path.empty() || !p.scene.checker->pathFree(result.path));
 }
 
+TEST_P(SeedPlannerConformance, ACheckerStoppedByTheLimitNeverYieldsAnUncertifiedPath) {
+  // What the pipeline hands a planner once the limit has passed: a stopped checker refuses what
+  // it has not certified, and whatever the planner then calls found must still be free.
+  for (const std::string& file : {kFree, kDetour}) {
+    const Planar p(file);
+    CancelToken cancel;
+    cancel.cancel();
+    const Termination stopped(0.0, &cancel);
+    const PathChecker limited = p.scene.checker->withStop(stopped);
+    const ParameterSet parameters(
+        installedPlugins().info(PluginKind::SeedPlanner, GetParam(), "test").parameters,
+        "seed_planner." + GetParam());
+    auto planner = installedPlugins().createSeedPlanner(GetParam());
+    const SeedResult result = planner->plan({limited, p.start(), p.goal(), parameters, 1, stopped});
+    if (result.status == SeedStatus::Found) {
+      EXPECT_TRUE(p.scene.checker->pathFree(result.path)) << file << ": " << result.message;
+    }
+  }
+}
+
 TEST_P(SeedPlannerConformance, TheSameSeedGivesTheSamePath) {
   const Planar p(kDetour);
   const SeedResult first = plan(p, p.start(), p.goal(), 3), second = plan(p, p.start(), p.goal(), 3);
