@@ -29,6 +29,7 @@ run_suite() {
 mkdir -p build
 run_suite build/release -DCMAKE_BUILD_TYPE=Release -DVARPLAN_BUILD_BENCHMARKS=ON
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp \
   run_suite build/sanitize -DVARPLAN_SANITIZE=ON -DVARPLAN_BUILD_BENCHMARKS=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
 # ThreadSanitizer: multi-start's pool, the registry's lazy loading, the bench's watchdog

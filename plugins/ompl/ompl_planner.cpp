@@ -23,7 +23,9 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -78,15 +80,44 @@ void toState(const Configuration& q, ob::State* state) {
   for (Eigen::Index j = 0; j < q.size(); ++j) values[j] = q[j];
 }
 
+/** Holds the first exception a check threw inside OMPL, which is not exception-safe (it leaks
+ *  what its planners allocated): the check answers "invalid", the search is told to stop, and
+ *  the exception is rethrown once OMPL has returned. */
+class FaultCarrier {
+ public:
+  template <typename Check>
+  bool guard(Check&& check) {
+    if (failed()) return false;
+    try {
+      return check();
+    } catch (...) {
+      const std::lock_guard lock(mutex_);
+      if (!fault_) fault_ = std::current_exception();
+      failed_ = true;
+      return false;
+    }
+  }
+  bool failed() const { return failed_.load(); }
+  void rethrow() const {
+    if (failed()) std::rethrow_exception(fault_);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::exception_ptr fault_;
+  std::atomic<bool> failed_{false};
+};
+
 /** Motions certified by varplan's continuous check, not OMPL's discrete sampling. */
 class CertifiedMotionValidator final : public ob::MotionValidator {
  public:
-  CertifiedMotionValidator(const ob::SpaceInformationPtr& si, const PathChecker& checker, int dof)
-      : ob::MotionValidator(si), checker_(checker), dof_(dof) {}
+  CertifiedMotionValidator(const ob::SpaceInformationPtr& si, const PathChecker& checker, int dof,
+                           FaultCarrier& faults)
+      : ob::MotionValidator(si), checker_(checker), dof_(dof), faults_(faults) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const Configuration a = toConfiguration(s1, dof_), b = toConfiguration(s2, dof_);
-    return checker_.robot().withinLimits(b) && checker_.segmentFree(a, b);
+    return faults_.guard([&] { return checker_.robot().withinLimits(b) && checker_.segmentFree(a, b); });
   }
 
   bool checkMotion(const ob::State* s1, const ob::State* s2,
@@ -97,7 +128,7 @@ class CertifiedMotionValidator final : public ob::MotionValidator {
     double good = 0.0, bad = 1.0;
     for (int i = 0; i < 20; ++i) {
       const double mid = 0.5 * (good + bad);
-      (checker_.segmentFree(a, a + mid * (b - a)) ? good : bad) = mid;
+      (faults_.guard([&] { return checker_.segmentFree(a, a + mid * (b - a)); }) ? good : bad) = mid;
     }
     if (last.first != nullptr) toState(a + good * (b - a), last.first);
     last.second = good;
@@ -107,6 +138,7 @@ class CertifiedMotionValidator final : public ob::MotionValidator {
  private:
   const PathChecker& checker_;
   int dof_;
+  FaultCarrier& faults_;
 };
 
 }  // namespace
@@ -173,15 +205,16 @@ void fixSmallProjection(const std::shared_ptr<ob::RealVectorStateSpace>& space,
 }
 
 /** A SimpleSetup with varplan's validity and certified motion checks and the planner chosen. */
-std::unique_ptr<og::SimpleSetup> makeSetup(const SeedPlannerRequest& request) {
+std::unique_ptr<og::SimpleSetup> makeSetup(const SeedPlannerRequest& request, FaultCarrier& faults) {
   const PathChecker& checker = request.checker;
   const int dof = checker.robot().dof();
   const auto space = jointSpace(checker.robot());
   auto setup = std::make_unique<og::SimpleSetup>(space);
   const ob::SpaceInformationPtr si = setup->getSpaceInformation();
-  setup->setStateValidityChecker(
-      [&checker, dof](const ob::State* state) { return checker.isValid(toConfiguration(state, dof)); });
-  si->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si, checker, dof));
+  setup->setStateValidityChecker([&checker, &faults, dof](const ob::State* state) {
+    return faults.guard([&] { return checker.isValid(toConfiguration(state, dof)); });
+  });
+  si->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si, checker, dof, faults));
   ob::ScopedState<> start(space), goal(space);
   toState(request.start, start.get());
   toState(request.goal, goal.get());
@@ -230,10 +263,12 @@ SeedResult OmplPlanner::doPlan(const SeedPlannerRequest& request) {
   const std::lock_guard<std::mutex> lock(omplRunLock());
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(omplSeed(request.rng_seed));
-  const std::unique_ptr<og::SimpleSetup> setup = makeSetup(request);
+  FaultCarrier faults;
+  const std::unique_ptr<og::SimpleSetup> setup = makeSetup(request, faults);
   const Termination& termination = request.termination;
-  const ob::PlannerStatus status =
-      setup->solve(ob::PlannerTerminationCondition([&termination] { return termination.shouldStop(); }));
+  const ob::PlannerStatus status = setup->solve(ob::PlannerTerminationCondition(
+      [&termination, &faults] { return termination.shouldStop() || faults.failed(); }));
+  faults.rethrow();
   SeedResult result;
   ompl::base::PlannerData data(setup->getSpaceInformation());
   setup->getPlannerData(data);
@@ -244,6 +279,7 @@ SeedResult OmplPlanner::doPlan(const SeedPlannerRequest& request) {
     return result;
   }
   simplify(*setup, request.parameters.getString("simplify"), termination);
+  faults.rethrow();
   const og::PathGeometric& path = setup->getSolutionPath();
   const int dof = request.checker.robot().dof();
   for (std::size_t k = 0; k < path.getStateCount(); ++k)
