@@ -2,13 +2,9 @@
 // bookshelf scene (4 boxes, 3 cylinders), at collision-free random configurations.
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
-#include <fstream>
 #include <random>
 
-#include "varplan/moveit_import.h"
-#include "varplan/pipeline/problem.h"
-#include "varplan/plugin/plugin_registry.h"
+#include "support/mbm_scene.h"
 
 namespace varplan::test {
 namespace {
@@ -24,17 +20,9 @@ struct PandaScene {
 
   PandaScene() {
     registry.loadFrom(PluginRegistry::defaultSearchPath());
-    const std::string data = VARPLAN_SOURCE_DIR;
-    const std::string problems = data + "/problems/mbm/panda/bookshelf_small_panda/";
-    RobotSource source;
-    source.file = data + "/robots/panda/panda.urdf";
-    source.srdf = data + "/robots/panda/panda.srdf";
-    robot = registry.createRobotModel("urdf", source);
-    const auto out = std::filesystem::temp_directory_path() / "varplan_bench_panda.yaml";
-    const MoveItImport imported = importMoveIt(
-        {problems + "scene0001.yaml", problems + "request0001.yaml", source.file, source.srdf, out}, *robot);
-    std::ofstream(imported.world_file) << imported.world_yaml;
-    world = loadWorld(imported.world_file);
+    MbmScene scene = loadMbmScene(registry, "panda", "bookshelf_small_panda", "0001");
+    robot = std::move(scene.robot);
+    world = std::move(scene.world);
     for (const char* name : kBackends)
       backends.push_back(registry.createCollisionBackend(name, *robot, world, {}));
     std::mt19937 rng(1);

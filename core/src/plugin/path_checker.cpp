@@ -32,6 +32,10 @@ PathChecker PathChecker::withStop(const Termination& stop) const {
   return limited;
 }
 
+bool PathChecker::outOfTime(std::size_t evaluations) const {
+  return evaluations % kEvaluationsPerStopCheck == 0 && stop_.shouldStop();
+}
+
 double PathChecker::distance(const Configuration& q) const {
   return backend_.distance(q).distance;
 }
@@ -65,7 +69,7 @@ bool PathChecker::segmentFree(const Configuration& a, double da, const Configura
     // end (a grazing segment otherwise costs sweep / distance evaluations).
     if (rate * (piece.t1 - piece.t0) < kAbsTolerance) return false;
     if (++evaluations > kMaxEvaluationsPerSegment) return false;  // not certifiable: refuse
-    if (evaluations % kEvaluationsPerStopCheck == 0 && stop_.shouldStop()) return false;  // out of time
+    if (outOfTime(evaluations)) return false;
     const double tm = 0.5 * (piece.t0 + piece.t1);
     const double dm = distance(a + tm * (b - a));
     if (dm <= clearance) return false;
@@ -106,8 +110,7 @@ ContinuousDistance PathChecker::segmentDistance(const Configuration& a, double d
     // Done when the bound is within tolerance and, for a free segment, positive: a free
     // segment is never reported with a negative clearance.
     const bool settled = bound >= target - tolerance && bound > 0.0;
-    const bool out_of_time = result.evaluations % kEvaluationsPerStopCheck == 0 && stop_.shouldStop();
-    if (settled || result.evaluations >= kMaxEvaluationsPerSegment || out_of_time) {
+    if (settled || result.evaluations >= kMaxEvaluationsPerSegment || outOfTime(result.evaluations)) {
       result.lower_bound = std::min(bound, result.upper_bound);
       return result;
     }

@@ -75,6 +75,8 @@ class PathChecker {
 
  private:
   double sweepRate(const Configuration& a, const Configuration& b) const;
+  /** Whether the stop condition holds, looked at every kEvaluationsPerStopCheck evaluations. */
+  bool outOfTime(std::size_t evaluations) const;
 
   const RobotModel& robot_;
   const CollisionBackend& backend_;
