@@ -14,6 +14,7 @@ add_subdirectory(planar_chain)
 add_subdirectory(planar_polygon)
 add_subdirectory(sbl)
 add_subdirectory(shortcut)
+add_subdirectory(spheres)
 add_subdirectory(straight_line)
 add_subdirectory(urdf)
 
@@ -21,4 +22,4 @@ add_subdirectory(urdf)
 add_custom_target(varplan_plugins DEPENDS
   varplan_plugin_kinsol varplan_plugin_newton varplan_plugin_planar_chain varplan_plugin_planar_polygon
   varplan_plugin_sbl varplan_plugin_shortcut varplan_plugin_straight_line varplan_plugin_urdf
-  varplan_plugin_fcl varplan_plugin_bullet varplan_plugin_ompl)
+  varplan_plugin_fcl varplan_plugin_bullet varplan_plugin_ompl varplan_plugin_spheres)

@@ -1,6 +1,8 @@
 find_package(GTest REQUIRED)
 
 include(GoogleTest)
+# Sphere covers generated while testing stay in the build tree (see the end of this file).
+set(test_cache ${CMAKE_CURRENT_BINARY_DIR}/cache)
 
 set(test_defs
   VARPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -50,7 +52,7 @@ if(VARPLAN_SANITIZE_THREAD)
   target_link_libraries(varplan_thread_tests PRIVATE varplan_core GTest::gtest_main)
   add_dependencies(varplan_thread_tests varplan_plugin_broken_abi varplan_plugin_not_a_plugin
     varplan_plugin_throwing varplan_plugin_faulty_planner varplan_plugins varplan)
-  gtest_discover_tests(varplan_thread_tests DISCOVERY_TIMEOUT 120)
+  gtest_discover_tests(varplan_thread_tests DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${test_cache}")
   return()
 endif()
 
@@ -72,6 +74,7 @@ add_executable(varplan_tests ${thread_test_sources}
   plugins/planar_chain_test.cpp
   plugins/planar_polygon_backend_test.cpp
   plugins/sbl_test.cpp
+  plugins/spheres_backend_test.cpp
   plugins/spatial_backend_test.cpp
   plugins/urdf_model_test.cpp
   core/variational_test.cpp
@@ -83,11 +86,11 @@ add_executable(varplan_tests ${thread_test_sources}
 target_include_directories(varplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(varplan_tests PRIVATE ${test_defs})
 target_link_libraries(varplan_tests PRIVATE
-  varplan_planar_chain_model varplan_planar_polygon_backend varplan_sbl_planner varplan_urdf_model varplan_cli
-  GTest::gtest_main)
+  varplan_planar_chain_model varplan_planar_polygon_backend varplan_sbl_planner varplan_spheres_backend varplan_mesh_loader
+  varplan_urdf_model varplan_cli GTest::gtest_main)
 add_dependencies(varplan_tests varplan_plugin_broken_abi varplan_plugin_not_a_plugin varplan_plugin_throwing
   varplan_plugin_faulty_planner  varplan_plugins)
-gtest_discover_tests(varplan_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(varplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${test_cache}")
 
 # The shape of the code (docs/architecture.md): no function over 60 lines, core includes no
 # plugin or tool header, plugins include no other plugin; and the checker finds planted faults.
@@ -142,7 +145,9 @@ set(bad_input_cases
   "not_utf8|${bad}/not_utf8.yaml|not_utf8.yaml:3: is not UTF-8 text"
   "broken_world_mesh|${bad}/spatial/broken_world_mesh.yaml|not_a_mesh.stl: cannot read the mesh"
   "too_many_links|${bad}/too_many_links.yaml|too_many_links_robot.yaml:3:17: planar_chain.link_lengths: has 300 links. at most 256 are supported"
-  "urdf_too_many_links|${bad}/spatial/urdf_too_many_links.yaml|too_many_links.urdf:3: the robot has 1100 links. at most 1024 are supported")
+  "urdf_too_many_links|${bad}/spatial/urdf_too_many_links.yaml|too_many_links.urdf:3: the robot has 1100 links. at most 1024 are supported"
+  "spheres_negative_overestimate|${bad}/spatial/spheres_negative_overestimate.yaml|spheres_negative_overestimate.yaml:11:23: collision_backend.spheres.max_overestimate: must be >= 0, got -0.01"
+  "spheres_absurd_overestimate|${bad}/spatial/spheres_absurd_overestimate.yaml|spheres_absurd_overestimate.yaml:11:23: link 'base': covering it takes [0-9]+ voxels")
 foreach(case IN LISTS bad_input_cases)
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)
@@ -279,7 +284,10 @@ add_test(NAME spatial.ur5_table_pick.bullet_checked_by_fcl
   COMMAND ${e2e} $<TARGET_FILE:varplan> ${ur5} bullet fcl --set seed_planner.time_limit=600)
 set_tests_properties(spatial.ur5_table_pick.sbl.bullet_checked_by_fcl spatial.ur5_table_pick.bullet_checked_by_fcl
   PROPERTIES FIXTURES_REQUIRED ur5_problem)
-# A bundled MotionBenchMaker Panda problem, imported at test time.
+# A bundled MotionBenchMaker Panda problem, imported at test time. Every path is audited
+# with fcl's exact meshes (bullet's hulls and the spheres contain them); a fcl path is not
+# audited by bullet, whose hulls are coarser than the meshes it was certified against
+# (docs/spatial.md).
 set(mbm ${PROJECT_SOURCE_DIR}/problems/mbm/panda/table_pick_panda)
 set(panda ${CMAKE_CURRENT_BINARY_DIR}/panda_table_pick_0001.yaml)
 add_test(NAME spatial.import_moveit.panda
@@ -287,7 +295,7 @@ add_test(NAME spatial.import_moveit.panda
           --robot ${PROJECT_SOURCE_DIR}/robots/panda/panda.urdf
           --srdf ${PROJECT_SOURCE_DIR}/robots/panda/panda.srdf -o ${panda})
 set_tests_properties(spatial.import_moveit.panda PROPERTIES FIXTURES_SETUP panda_problem)
-foreach(pair "fcl;bullet" "bullet;fcl")
+foreach(pair "fcl;fcl" "bullet;fcl" "spheres;fcl")
   list(GET pair 0 planner)
   list(GET pair 1 checker)
   add_test(NAME spatial.panda_table_pick.${planner}_checked_by_${checker}
@@ -295,3 +303,7 @@ foreach(pair "fcl;bullet" "bullet;fcl")
   set_tests_properties(spatial.panda_table_pick.${planner}_checked_by_${checker}
     PROPERTIES FIXTURES_REQUIRED panda_problem)
 endforeach()
+
+# Every test keeps the sphere covers it generates in the build tree, never in the user's cache.
+get_property(all_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${all_tests} APPEND PROPERTY ENVIRONMENT "XDG_CACHE_HOME=${test_cache}")

@@ -85,7 +85,7 @@ BulletBackend::BulletBackend(const RobotModel& robot, const World& world, const 
 
 BulletBackend::~BulletBackend() = default;
 
-std::string BulletBackend::approximationOf(const Shape& shape) const {
+std::string BulletBackend::approximationOf(const BodyRef&, const Shape& shape) const {
   return std::holds_alternative<Mesh>(shape) ? "convex hull of the mesh" : "";
 }
 

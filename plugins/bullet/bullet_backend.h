@@ -27,7 +27,7 @@ class BulletBackend final : public PartBackend {
   BulletBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);
   ~BulletBackend() override;
   std::string name() const override { return "bullet"; }
-  std::string approximationOf(const Shape& shape) const override;
+  std::string approximationOf(const BodyRef& body, const Shape& shape) const override;
 
  protected:
   Aabb addGeometry(const SolidShape& shape) override;

@@ -9,7 +9,7 @@
 namespace varplan::test {
 namespace {
 
-const char* const kBackends[] = {"fcl", "bullet"};
+const char* const kBackends[] = {"fcl", "bullet", "spheres"};
 
 struct PandaScene {
   PluginRegistry registry;
@@ -51,7 +51,7 @@ void BM_PandaDistance(benchmark::State& state) {
     benchmark::DoNotOptimize(backend.distance(scene().configurations[k++ % 256], gradient));
   }
 }
-BENCHMARK(BM_PandaDistance)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"backend", "gradient"});
+BENCHMARK(BM_PandaDistance)->ArgsProduct({{0, 1, 2}, {0, 1}})->ArgNames({"backend", "gradient"});
 
 void BM_PandaInCollision(benchmark::State& state) {
   const CollisionBackend& backend = *scene().backends[std::size_t(state.range(0))];
@@ -59,7 +59,7 @@ void BM_PandaInCollision(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(backend.inCollision(scene().configurations[k++ % 256]));
 }
-BENCHMARK(BM_PandaInCollision)->Arg(0)->Arg(1)->ArgNames({"backend"});
+BENCHMARK(BM_PandaInCollision)->Arg(0)->Arg(1)->Arg(2)->ArgNames({"backend"});
 
 }  // namespace
 }  // namespace varplan::test

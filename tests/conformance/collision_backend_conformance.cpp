@@ -16,7 +16,7 @@ const std::vector<std::string> kAll{"problems/planar/six_link_five_obstacles.yam
                                     "problems/spatial/seven_dof_shelf.yaml",
                                     "problems/spatial/iiwa_shelf.yaml"};
 const std::map<std::string, std::vector<std::string>> kSampleProblems{
-    {"planar_polygon", kPlanar}, {"fcl", kAll}, {"bullet", kAll}};
+    {"planar_polygon", kPlanar}, {"fcl", kAll}, {"bullet", kAll}, {"spheres", kAll}};
 
 struct Loaded {
   Problem problem;
@@ -100,7 +100,7 @@ TEST_P(CollisionBackendConformance, GradientsMatchFiniteDifferencesWhereTheClose
 
 TEST_P(CollisionBackendConformance, PaddingLowersObstacleDistancesByThePadding) {
   std::mt19937 rng(9);
-  constexpr double kPadding = 0.01;
+  constexpr double kPadding = 0.005;  // below the spheres backend's 9 mm from the seven-DOF base to the table
   for (const Loaded& s : scenes()) {
     CollisionOptions options;
     options.padding = kPadding;

@@ -108,7 +108,7 @@ PluginRegistry registryFailingAt(long fail_at) {
   PluginRegistry registry;
   registry.loadFrom(PluginRegistry::defaultSearchPath());
   registry.addCollisionBackend(
-      "fails_midway", "throws at its n-th query",
+      "fails_midway", "throws at its n-th query", {},
       [fail_at](const RobotModel& robot, const World& world, const CollisionOptions& options) {
         return std::make_unique<FailingMidwayBackend>(robot, world, options, fail_at);
       });

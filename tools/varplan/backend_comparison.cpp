@@ -51,7 +51,7 @@ std::string approximations(const std::vector<const CollisionBackend*>& backends,
       for (const BodyRef* ref : {&r.body_a, &r.body_b}) {
         const Shape* shape = backend->shapeOf(*ref);
         if (shape == nullptr) continue;
-        const std::string why = backend->approximationOf(*shape);
+        const std::string why = backend->approximationOf(*ref, *shape);
         if (!why.empty() && out.find(why) == std::string::npos) {
           out += (out.empty() ? "" : "; ") + backend->name() + ": " + why;
         }

@@ -28,6 +28,8 @@ ResolvedPlugins resolveStage(const Problem& problem, const PluginRegistry& regis
   result.plugins = selectPlugins(problem, registry);
   ResolvedPlugins resolved = resolvePlugins(problem, registry);
   detail::recordParameters(problem, "seed_planner." + problem.plugins.seed, resolved.seed_parameters, result);
+  detail::recordParameters(problem, "collision_backend." + result.plugins.collision,
+                           resolved.collision_parameters, result);
   if (optimizes(problem)) {
     detail::recordParameters(problem, "bvp_solver." + problem.plugins.solver, resolved.solver_parameters,
                              result);

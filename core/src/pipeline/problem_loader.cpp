@@ -104,7 +104,7 @@ void readSeedPlanner(const detail::Fields& doc, Problem& problem) {
   }
 }
 
-/** A section of plugin sections (bvp_solver, path_shortener): one map per plugin name. */
+/** A section of plugin sections (bvp_solver, path_shortener, collision_backend): one map per plugin name. */
 void readPluginSections(const detail::Fields& doc, const char* group,
                         std::map<std::string, PluginSection>& out) {
   if (!doc.has(group)) return;
@@ -242,7 +242,7 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   const detail::Fields doc(root, "", locator);
   doc.allowOnly({"format_version", "robot", "world", "angle_unit", "start", "goal", "padding", "srdf",
                  "tip_link", "allowed_collisions", "pipeline", "clearance", "plugins", "seed_planner",
-                 "bvp_solver", "path_shortener", "variational", "multi_start"});
+                 "bvp_solver", "path_shortener", "collision_backend", "variational", "multi_start"});
   const long long version = doc.integer("format_version", kFormatVersion);  // compared before any cast
   if (version != kFormatVersion) {
     doc.fail("format_version", "unsupported version " + std::to_string(version) +
@@ -277,6 +277,7 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   readSeedPlanner(doc, problem);
   readPluginSections(doc, "bvp_solver", problem.bvp_solver_sections);
   readPluginSections(doc, "path_shortener", problem.path_shortener_sections);
+  readPluginSections(doc, "collision_backend", problem.collision_backend_sections);
   readVariational(doc, problem.variational);
   if (doc.has("variational")) {
     const detail::Fields v = doc.map("variational");

@@ -60,6 +60,11 @@ ResolvedPlugins resolvePlugins(const Problem& problem, const PluginRegistry& reg
                                       {PluginKind::PathShortener, p.shortener, "path_shortener",
                                        problem.path_shortener_sections, "path shortener"},
                                       r.warnings);
+  r.collision_parameters =
+      resolveOne(problem, registry,
+                 {PluginKind::CollisionBackend, selectPlugins(problem, registry).collision,
+                  "collision_backend", problem.collision_backend_sections, "collision backend"},
+                 r.warnings);
   return r;
 }
 
@@ -76,6 +81,11 @@ Scene buildScene(const Problem& problem, const PluginRegistry& registry) {
   }
   CollisionOptions options;
   options.padding = problem.padding;
+  std::vector<std::string> ignored;  // resolvePlugins() reports them
+  options.parameters = resolveOne(problem, registry,
+                                  {PluginKind::CollisionBackend, selected.collision, "collision_backend",
+                                   problem.collision_backend_sections, "collision backend"},
+                                  ignored);
   scene.backend = registry.createCollisionBackend(selected.collision, *scene.robot, problem.world, options,
                                                   locate(problem, "plugins.collision"));
   scene.checker = std::make_unique<PathChecker>(*scene.robot, *scene.backend);

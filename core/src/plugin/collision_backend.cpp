@@ -60,7 +60,7 @@ bool CollisionBackend::inCollision(const Configuration& q) const {
   return namingFaults(*this, [&] { return doInCollision(robot_.linkPoses(q)); });
 }
 
-std::string CollisionBackend::approximationOf(const Shape&) const {
+std::string CollisionBackend::approximationOf(const BodyRef&, const Shape&) const {
   return "";
 }
 
@@ -90,7 +90,7 @@ std::string CollisionBackend::describe(const DistanceResult& result) const {
   std::vector<std::pair<std::string, std::string>> approximated;  // (how, bodies), in order met
   for (const BodyRef* ref : {&result.body_a, &result.body_b}) {
     const Shape* shape = shapeOf(*ref);
-    const std::string how = shape != nullptr ? approximationOf(*shape) : "";
+    const std::string how = shape != nullptr ? approximationOf(*ref, *shape) : "";
     if (how.empty()) continue;
     auto same =
         std::find_if(approximated.begin(), approximated.end(), [&](const auto& a) { return a.first == how; });

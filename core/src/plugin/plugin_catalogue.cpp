@@ -127,9 +127,10 @@ void CatalogueRegistrar::addRobotModel(const std::string& name, const std::strin
 }
 
 void CatalogueRegistrar::addCollisionBackend(const std::string& name, const std::string& description,
+                                             std::vector<ParameterSpec> parameters,
                                              CollisionBackendFactory factory) {
   PluginCatalogue::Entry entry{
-      {PluginKind::CollisionBackend, name, description, {}, {}, {}}, {}, {}, {}, {}, {}};
+      {PluginKind::CollisionBackend, name, description, {}, std::move(parameters), {}}, {}, {}, {}, {}, {}};
   entry.collision = std::move(factory);
   catalogue_.add(std::move(entry));
 }

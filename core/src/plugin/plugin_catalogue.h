@@ -58,7 +58,7 @@ class CatalogueRegistrar : public PluginRegistrar {
   void addRobotModel(const std::string& name, const std::string& description, RobotModelTraits traits,
                      RobotModelFactory factory) override;
   void addCollisionBackend(const std::string& name, const std::string& description,
-                           CollisionBackendFactory factory) override;
+                           std::vector<ParameterSpec> parameters, CollisionBackendFactory factory) override;
   void addSeedPlanner(const std::string& name, const std::string& description,
                       std::vector<ParameterSpec> parameters, SeedPlannerFactory factory) override;
   void addBvpSolver(const std::string& name, const std::string& description,

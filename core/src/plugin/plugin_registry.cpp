@@ -92,9 +92,11 @@ void PluginRegistry::addRobotModel(const std::string& name, const std::string& d
 }
 
 void PluginRegistry::addCollisionBackend(const std::string& name, const std::string& description,
+                                         std::vector<ParameterSpec> parameters,
                                          CollisionBackendFactory factory) {
   std::lock_guard lock(catalogue_->mutex);
-  CatalogueRegistrar(*catalogue_).addCollisionBackend(name, description, std::move(factory));
+  CatalogueRegistrar(*catalogue_)
+      .addCollisionBackend(name, description, std::move(parameters), std::move(factory));
 }
 
 void PluginRegistry::addSeedPlanner(const std::string& name, const std::string& description,

@@ -27,6 +27,7 @@ struct Scene {
 /** \brief The selected seed planner's and solver's validated parameters. */
 struct ResolvedPlugins {
   ParameterSet seed_parameters;
+  ParameterSet collision_parameters;
   ParameterSet solver_parameters;     ///< empty when plugins.solver is "none"
   ParameterSet shortener_parameters;  ///< empty when plugins.shortener is "none"
   std::vector<std::string> warnings;  ///< sections of plugins that are not installed

@@ -94,10 +94,11 @@ struct Problem {
   PluginSelection plugins;
   std::uint64_t rng_seed = 1;
   double time_limit = 30.0;  ///< seconds, for seed planners
-  /** Plugin sections (seed_planner.<name>, bvp_solver.<name>), validated when selected. */
+  /** Plugin sections (seed_planner.<name>, bvp_solver.<name>, ...), validated when selected. */
   std::map<std::string, PluginSection> seed_planner_sections;
   std::map<std::string, PluginSection> bvp_solver_sections;
   std::map<std::string, PluginSection> path_shortener_sections;
+  std::map<std::string, PluginSection> collision_backend_sections;
   VariationalOptions variational;
   MultiStartOptions multi_start;
   /** Where top-level and plugin keys were read ("file:line:column" or a --set argument),

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "varplan/plugin/geometry.h"
+#include "varplan/plugin/parameters.h"
 #include "varplan/plugin/robot_model.h"
 
 namespace varplan {
@@ -37,7 +38,8 @@ struct DistanceResult {
 
 /** \brief Options common to every collision backend. */
 struct CollisionOptions {
-  double padding = 0.0;  ///< added around every robot body (the paper's tolerance width)
+  double padding = 0.0;       ///< added around every robot body (the paper's tolerance width)
+  ParameterSet parameters{};  ///< the backend's collision_backend.<name> section, validated
 };
 
 /** \brief Distance queries between a robot model and a world.
@@ -65,9 +67,9 @@ class CollisionBackend {
   const CollisionOptions& options() const { return options_; }
   /** \brief Short name of the backend ("planar_polygon", ...). */
   virtual std::string name() const = 0;
-  /** \brief How this backend models a shape when not exactly ("convex hull of the mesh");
-   *  empty when exact. */
-  virtual std::string approximationOf(const Shape& shape) const;
+  /** \brief How this backend models a body's shape when not exactly ("convex hull of the
+   *  mesh"); empty when exact. The body says whether the shape is a link's or an obstacle's. */
+  virtual std::string approximationOf(const BodyRef& body, const Shape& shape) const;
   /** \brief What realises a result, in words: "forearm_link to obstacle 3 (table)", then
    *  how this backend approximates those bodies ("; bullet models forearm_link by the
    *  convex hull of the mesh"), so that a collision one backend reports and another does

@@ -60,6 +60,7 @@ class PluginRegistrar {
   virtual void addRobotModel(const std::string& name, const std::string& description, RobotModelTraits traits,
                              RobotModelFactory factory) = 0;
   virtual void addCollisionBackend(const std::string& name, const std::string& description,
+                                   std::vector<ParameterSpec> parameters,
                                    CollisionBackendFactory factory) = 0;
   virtual void addSeedPlanner(const std::string& name, const std::string& description,
                               std::vector<ParameterSpec> parameters, SeedPlannerFactory factory) = 0;
@@ -102,7 +103,7 @@ class PluginRegistry : public PluginRegistrar {
   void addRobotModel(const std::string& name, const std::string& description, RobotModelTraits traits,
                      RobotModelFactory factory) override;
   void addCollisionBackend(const std::string& name, const std::string& description,
-                           CollisionBackendFactory factory) override;
+                           std::vector<ParameterSpec> parameters, CollisionBackendFactory factory) override;
   void addSeedPlanner(const std::string& name, const std::string& description,
                       std::vector<ParameterSpec> parameters, SeedPlannerFactory factory) override;
   void addBvpSolver(const std::string& name, const std::string& description,

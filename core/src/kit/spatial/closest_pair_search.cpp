@@ -27,8 +27,8 @@ RobotPartIndex::RobotPartIndex(const RobotModel& robot, const std::function<int(
 
 DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vector<Aabb>& obstacle_boxes,
                            const std::vector<std::pair<int, int>>& self_pairs, double padding,
-                           const std::function<DistanceResult(const CandidatePair&)>& exact, double stop_at,
-                           double ignore_above) {
+                           const std::function<DistanceResult(const CandidatePair&, double best)>& exact,
+                           double stop_at, double ignore_above) {
   struct Bounded {
     double lower;
     CandidatePair pair;
@@ -53,7 +53,7 @@ DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vect
   best.distance = std::numeric_limits<double>::infinity();
   for (const Bounded& candidate : candidates) {
     if (candidate.lower >= best.distance) break;
-    DistanceResult result = exact(candidate.pair);
+    DistanceResult result = exact(candidate.pair, best.distance);
     if (result.distance < best.distance) best = std::move(result);
     if (best.distance <= stop_at) break;
   }

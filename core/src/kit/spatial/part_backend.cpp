@@ -43,8 +43,9 @@ void PartBackend::buildParts() {
       pieces[{link, b}] = static_cast<int>(parts.size());
       for (const SolidPart& part : parts) {
         const int id = static_cast<int>(robot_parts_.size() + obstacle_parts_.size());
-        const Aabb box = addGeometry(part.shape);
-        robot_parts_.push_back({{BodyRef::Kind::RobotLink, link, b}, id, part.pose, box});
+        const BodyRef owner{BodyRef::Kind::RobotLink, link, b};
+        const Aabb box = addRobotGeometry(part.shape, owner, part.pose);
+        robot_parts_.push_back({owner, id, part.pose, box});
       }
     }
   }
@@ -84,13 +85,15 @@ DistanceResult PartBackend::query(const std::vector<Eigen::Isometry3d>& link_pos
   thread_local std::vector<Aabb> boxes;
   poseRobotParts(link_poses, poses, boxes);
   const double padding = options().padding;
-  auto exact = [&](const CandidatePair& pair) {
+  auto exact = [&](const CandidatePair& pair, double best) {
     const Placed& a = robot_parts_[std::size_t(pair.a)];
     const Placed& b = pair.self ? robot_parts_[std::size_t(pair.b)] : obstacle_parts_[std::size_t(pair.b)];
     const Eigen::Isometry3d& pose_b = pair.self ? poses[std::size_t(pair.b)] : b.pose;
-    const PairDistance d = pairDistance(a.geometry, poses[std::size_t(pair.a)], b.geometry, pose_b);
+    const double pad = (pair.self ? 2.0 : 1.0) * padding;
+    const PairDistance d =
+        pairDistanceBelow(a.geometry, poses[std::size_t(pair.a)], b.geometry, pose_b, best + pad);
     DistanceResult result;
-    result.distance = d.distance - (pair.self ? 2.0 : 1.0) * padding;
+    result.distance = d.distance - pad;
     result.depth_known = d.depth_known;
     result.body_a = a.owner;
     result.body_b = b.owner;

@@ -38,14 +38,15 @@ struct CandidatePair {
 
 /** \brief Least distance over robot-obstacle and self pairs.
  *
- * `exact(pair)` returns the padded signed distance of one pair with its witnesses.
+ * `exact(pair, best)` returns the padded signed distance of one pair with its witnesses, or any
+ * distance >= best (the least found so far) when the pair cannot beat it.
  * Pairs are visited in increasing order of their box gap (less the padding); the search
  * stops when the next gap is no smaller than the best distance, or when the best is at
  * or below stop_at; pairs whose gap exceeds ignore_above are never visited. The result
  * has distance +inf when no pair was visited. */
 DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vector<Aabb>& obstacle_boxes,
                            const std::vector<std::pair<int, int>>& self_pairs, double padding,
-                           const std::function<DistanceResult(const CandidatePair&)>& exact,
+                           const std::function<DistanceResult(const CandidatePair&, double best)>& exact,
                            double stop_at = -std::numeric_limits<double>::infinity(),
                            double ignore_above = std::numeric_limits<double>::infinity());
 

@@ -53,10 +53,25 @@ class PartBackend : public CollisionBackend {
 
   /** \brief Stores the backend's geometry for a solid and returns its bounds in its frame. */
   virtual Aabb addGeometry(const SolidShape& shape) = 0;
+  /** \brief The same for a solid of a robot link (its body and its pose in the link frame),
+   *  for backends that model links otherwise than obstacles; by default addGeometry(). */
+  virtual Aabb addRobotGeometry(const SolidShape& shape, const BodyRef& owner,
+                                const Eigen::Isometry3d& pose) {
+    (void)owner;
+    (void)pose;
+    return addGeometry(shape);
+  }
   /** \brief Exact distance of two stored geometries at their world poses. */
   virtual PairDistance pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                                     const Eigen::Isometry3d& pose_b) const = 0;
 
+  /** \brief pairDistance(), or any distance >= bound when the pair is no closer than bound:
+   *  lets a backend stop early; by default pairDistance(). */
+  virtual PairDistance pairDistanceBelow(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                                         const Eigen::Isometry3d& pose_b, double bound) const {
+    (void)bound;
+    return pairDistance(geometry_a, pose_a, geometry_b, pose_b);
+  }
   /** \brief Whether two stored geometries touch or overlap (unpadded); by default from
    *  pairDistance(), which backends with a cheaper boolean test override. */
   virtual bool pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,

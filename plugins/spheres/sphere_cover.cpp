@@ -1,0 +1,189 @@
+#include "sphere_cover.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "triangle_geometry.h"
+#include "voxel_grid.h"
+
+namespace varplan::spheres {
+namespace {
+
+constexpr double kSqrt3 = 1.7320508075688772;
+/** Candidates whose new coverage is counted exactly at each pick (the rest ranked by size). */
+constexpr std::size_t kCandidatesCounted = 64;
+/** Voxel edge = max_overestimate / (this x sqrt 3): the voxels spend 1/this of the overestimate,
+ *  the spheres the rest. On the Panda's links 2 takes 5x the spheres of 3, and 4 saves a
+ *  further 18 % for twice the time. */
+constexpr double kVoxelFraction = 3.0;
+
+/** Marks voxels whose centre lies within half a voxel diagonal of a triangle. */
+void markSurface(VoxelGrid& grid, const std::vector<Eigen::Vector3d>& vertices,
+                 const std::vector<std::array<int, 3>>& triangles) {
+  const double reach = 0.5 * kSqrt3 * grid.h;
+  for (const auto& t : triangles) {
+    const Eigen::Vector3d& a = vertices[std::size_t(t[0])];
+    const Eigen::Vector3d& b = vertices[std::size_t(t[1])];
+    const Eigen::Vector3d& c = vertices[std::size_t(t[2])];
+    const Eigen::Array3i lo = grid.cellBelow(a.cwiseMin(b).cwiseMin(c).array() - reach);
+    const Eigen::Array3i hi = grid.cellAbove(a.cwiseMax(b).cwiseMax(c).array() + reach);
+    for (int k = lo.z(); k <= hi.z(); ++k) {
+      for (int j = lo.y(); j <= hi.y(); ++j) {
+        for (int i = lo.x(); i <= hi.x(); ++i) {
+          const std::size_t v = grid.index(i, j, k);
+          if (grid.state[v] == VoxelGrid::Surface) continue;
+          const Eigen::Vector3d centre = grid.centre(i, j, k);
+          if ((closestPointOnTriangle(centre, a, b, c) - centre).norm() <= reach)
+            grid.state[v] = VoxelGrid::Surface;
+        }
+      }
+    }
+  }
+}
+
+/** Flood fill from the border through non-surface voxels: whatever it reaches is outside. */
+void markOutside(VoxelGrid& grid) {
+  std::deque<std::size_t> queue{grid.index(0, 0, 0)};
+  grid.state[queue.front()] = VoxelGrid::Outside;
+  while (!queue.empty()) {
+    const Eigen::Array3i cell = grid.cellOf(queue.front());
+    queue.pop_front();
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int step : {-1, 1}) {
+        Eigen::Array3i next = cell;
+        next[axis] += step;
+        if (!grid.contains(next)) continue;
+        const std::size_t n = grid.index(next.x(), next.y(), next.z());
+        if (grid.state[n] != VoxelGrid::Unknown) continue;
+        grid.state[n] = VoxelGrid::Outside;
+        queue.push_back(n);
+      }
+    }
+  }
+}
+
+struct Greedy {
+  const VoxelGrid& grid;
+  const std::vector<double>&
+      depth;     ///< radius of the largest ball about a voxel centre inside the solid voxels
+  double slack;  ///< added to a candidate's depth
+  std::vector<char> covered;
+  double half_diagonal;
+
+  double reach(std::size_t u) const { return depth[u] + slack; }
+  bool covers(std::size_t u, const Eigen::Vector3d& centre_u, std::size_t w, double radius) const {
+    (void)u;
+    return (grid.centre(w) - centre_u).norm() + half_diagonal <= radius;
+  }
+
+  /** Uncovered solid voxels the sphere about u of the given radius would cover (every other
+   *  voxel per axis: a ranking, not an exact count). */
+  int newCoverage(std::size_t u, double radius) const {
+    const Eigen::Vector3d c = grid.centre(u);
+    int count = 0;
+    grid.forEachNear(grid.cellOf(u), radius, 2, [&](std::size_t w) {
+      if (grid.solid(w) && !covered[w] && covers(u, c, w, radius)) ++count;
+    });
+    return count;
+  }
+
+  std::size_t bestCandidateFor(std::size_t v, double deepest) const {
+    const Eigen::Vector3d cv = grid.centre(v);
+    std::vector<std::pair<double, std::size_t>> candidates;  // (-reach, voxel)
+    grid.forEachNear(grid.cellOf(v), deepest + slack, 1, [&](std::size_t u) {
+      if (grid.solid(u) && (grid.centre(u) - cv).norm() + half_diagonal <= reach(u))
+        candidates.emplace_back(-reach(u), u);
+    });
+    const std::size_t keep = std::min<std::size_t>(candidates.size(), kCandidatesCounted);
+    std::partial_sort(candidates.begin(), candidates.begin() + std::ptrdiff_t(keep), candidates.end());
+    std::size_t best = v;
+    int best_count = -1;
+    for (std::size_t i = 0; i < keep; ++i) {
+      const int count = newCoverage(candidates[i].second, reach(candidates[i].second));
+      if (count > best_count) {
+        best_count = count;
+        best = candidates[i].second;
+      }
+    }
+    return best;
+  }
+
+  /** Marks what the sphere about u covers; returns the radius those voxels need. */
+  double place(std::size_t u) {
+    const Eigen::Vector3d c = grid.centre(u);
+    double needed = half_diagonal;
+    grid.forEachNear(grid.cellOf(u), reach(u), 1, [&](std::size_t w) {
+      if (!grid.solid(w) || covered[w]) return;
+      const double corner = (grid.centre(w) - c).norm() + half_diagonal;
+      if (corner <= reach(u)) {
+        covered[w] = 1;
+        needed = std::max(needed, corner);
+      }
+    });
+    return needed;
+  }
+};
+
+}  // namespace
+
+SphereCover coverSurface(const std::vector<Eigen::Vector3d>& vertices,
+                         const std::vector<std::array<int, 3>>& triangles, double max_overestimate,
+                         std::size_t max_voxels) {
+  const double h = max_overestimate / (kVoxelFraction * kSqrt3);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const auto& t : triangles) {
+    for (int corner : t) {
+      lo = lo.cwiseMin(vertices[std::size_t(corner)]);
+      hi = hi.cwiseMax(vertices[std::size_t(corner)]);
+    }
+  }
+  if (triangles.empty()) return {};
+  VoxelGrid grid(lo, hi, h, max_voxels);
+  markSurface(grid, vertices, triangles);
+  markOutside(grid);
+  const std::vector<double> depth = grid.insideDepths();
+
+  std::vector<std::size_t> order;
+  double deepest = 0.0;
+  for (std::size_t v = 0; v < grid.state.size(); ++v) {
+    if (!grid.solid(v)) continue;
+    order.push_back(v);
+    deepest = std::max(deepest, depth[v]);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
+
+  const double voxel_slack = kSqrt3 * h;  // solid voxels reach this far beyond the solid
+  Greedy greedy{grid, depth, max_overestimate - voxel_slack, std::vector<char>(grid.state.size(), 0),
+                0.5 * kSqrt3 * h};
+  SphereCover cover;
+  for (std::size_t v : order) {
+    if (greedy.covered[v]) continue;
+    const std::size_t u = greedy.bestCandidateFor(v, deepest);
+    const double radius = greedy.place(u) * (1.0 + 1e-12);
+    const Eigen::Vector3d c = grid.centre(u);
+    cover.spheres.emplace_back(c.x(), c.y(), c.z(), radius);
+    cover.overestimate = std::max(cover.overestimate, std::max(radius - depth[u], 0.0) + voxel_slack);
+  }
+  return cover;
+}
+
+SphereCover coverCapsule(double radius, double length, double overestimate) {
+  // Spheres of radius R at spacing s cover the cylinder of radius r when (s/2)^2 + r^2 <= R^2.
+  const double big = radius + overestimate;
+  const double spacing = 2.0 * std::sqrt(big * big - radius * radius);
+  const int gaps = std::max(1, static_cast<int>(std::ceil(length / spacing)));
+  SphereCover cover;
+  for (int i = 0; i <= gaps; ++i) {
+    cover.spheres.emplace_back(0.0, 0.0, -0.5 * length + length * i / gaps, big);
+  }
+  cover.overestimate = overestimate;
+  return cover;
+}
+
+}  // namespace varplan::spheres

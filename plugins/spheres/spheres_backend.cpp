@@ -1,0 +1,231 @@
+#include "spheres_backend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "mesh_loader.h"
+#include "sphere_cache.h"
+#include "sphere_cover.h"
+#include "varplan/plugin/errors.h"
+
+namespace varplan::spheres {
+namespace {
+
+/** The derived max_overestimate: this fraction of the robot's reach (about 1 cm on the Panda). */
+constexpr double kReachFraction = 0.01;
+/** Voxels one cover may use (about 10 bytes each while it is built). */
+constexpr std::size_t kMaxVoxels = std::size_t(1) << 23;
+/** Sides of the prism that replaces a cylinder: it circumscribes the cylinder. */
+constexpr int kCylinderSides = 32;
+
+struct Triangles {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+Triangles boxSurface(const Eigen::Vector3d& size) {
+  Triangles t;
+  for (int i = 0; i < 8; ++i) {
+    t.vertices.push_back(0.5 * Eigen::Vector3d((i & 1 ? 1 : -1) * size.x(), (i & 2 ? 1 : -1) * size.y(),
+                                               (i & 4 ? 1 : -1) * size.z()));
+  }
+  // Two triangles per face; orientation does not matter to the cover.
+  t.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                 {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 3, 7}, {1, 7, 5}};
+  return t;
+}
+
+/** A prism around the cylinder; its vertices lie radius / cos(pi / sides) from the axis. */
+Triangles cylinderSurface(const Cylinder& c) {
+  Triangles t;
+  const double rim = c.radius / std::cos(M_PI / kCylinderSides);
+  for (int side = 0; side < 2; ++side) {
+    const double z = (side == 0 ? -0.5 : 0.5) * c.length;
+    t.vertices.emplace_back(0.0, 0.0, z);
+    for (int i = 0; i < kCylinderSides; ++i) {
+      const double angle = 2.0 * M_PI * i / kCylinderSides;
+      t.vertices.emplace_back(rim * std::cos(angle), rim * std::sin(angle), z);
+    }
+  }
+  const int top = kCylinderSides + 1;
+  for (int i = 0; i < kCylinderSides; ++i) {
+    const int a = 1 + i, b = 1 + (i + 1) % kCylinderSides;
+    t.triangles.push_back({0, a, b});
+    t.triangles.push_back({top, top + a, top + b});
+    t.triangles.push_back({a, b, top + b});
+    t.triangles.push_back({a, top + b, top + a});
+  }
+  return t;
+}
+
+SphereTree toSet(const SphereCover& cover) {
+  SphereTree set(cover.spheres);
+  set.overestimate = cover.overestimate;
+  return set;
+}
+
+/** Largest distance from the base frame to a link's geometry at the middle of the joint ranges. */
+double robotReach(const RobotModel& robot) {
+  Configuration middle(robot.dof());
+  for (int j = 0; j < robot.dof(); ++j) {
+    const JointLimit limit = robot.jointLimit(j);
+    middle[j] =
+        std::isfinite(limit.lower) && std::isfinite(limit.upper) ? 0.5 * (limit.lower + limit.upper) : 0.0;
+  }
+  const std::vector<Eigen::Isometry3d> poses = robot.linkPoses(middle);
+  double reach = 0.0;
+  for (int link = 0; link < robot.linkCount(); ++link) {
+    for (const Body& body : robot.linkBodies(link)) {
+      std::optional<Aabb> box = primitiveBounds(body.shape);
+      if (const auto* mesh = std::get_if<Mesh>(&body.shape)) {
+        box = Aabb{};
+        for (const Eigen::Vector3d& v : mesh::loadMesh(mesh->file, mesh->scale)->vertices) box->extend(v);
+      }
+      if (box) reach = std::max(reach, box->transformed(poses[std::size_t(link)] * body.pose).maxNorm());
+    }
+  }
+  return reach;
+}
+
+Aabb boundsOf(const SphereTree& set) {
+  Aabb box;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const Eigen::Vector3d c(set.x[i], set.y[i], set.z[i]);
+    box.extend(c - Eigen::Vector3d::Constant(set.r[i]));
+    box.extend(c + Eigen::Vector3d::Constant(set.r[i]));
+  }
+  return box;
+}
+
+}  // namespace
+
+SpheresBackend::SpheresBackend(const RobotModel& robot, const World& world, const CollisionOptions& options)
+    : PartBackend(robot, world, options) {
+  const ParameterSet& p = options.parameters;
+  max_overestimate_ = p.has("max_overestimate") ? p.getDouble("max_overestimate") : 0.0;
+  if (max_overestimate_ == 0.0) max_overestimate_ = kReachFraction * robotReach(robot);
+  if (!(max_overestimate_ > 0.0)) {
+    throw InputError(p.has("max_overestimate") ? p.where("max_overestimate") : "collision_backend.spheres",
+                     "the robot has no collision geometry to derive max_overestimate from; give it");
+  }
+  if (!p.has("cache") || p.getBool("cache")) cache_ = cacheDirectory();
+  where_ = p.has("max_overestimate") ? p.where("max_overestimate") : "collision_backend.spheres";
+  buildParts();
+}
+
+SphereTree SpheresBackend::coverOf(const SolidShape& shape) const {
+  if (const auto* s = std::get_if<Sphere>(&shape)) return toSet({{Eigen::Vector4d(0, 0, 0, s->radius)}, 0.0});
+  if (const auto* c = std::get_if<Capsule>(&shape))
+    return toSet(coverCapsule(c->radius, c->length, 0.5 * max_overestimate_));
+  Triangles surface;
+  double extra = 0.0;  // how far the surface lies outside the shape
+  if (const auto* b = std::get_if<Box>(&shape)) {
+    surface = boxSurface(b->size);
+  } else if (const auto* c = std::get_if<Cylinder>(&shape)) {
+    surface = cylinderSurface(*c);
+    extra = c->radius / std::cos(M_PI / kCylinderSides) - c->radius;
+  } else if (const auto* m = std::get_if<Mesh>(&shape)) {
+    const auto mesh = mesh::loadMesh(m->file, m->scale);
+    surface = {mesh->vertices, mesh->triangles};
+  } else {
+    const auto& prism = std::get<ConvexPrism>(shape);
+    surface = {prism.vertices, prism.triangles};
+  }
+  SphereTree set = toSet(
+      cachedSurfaceCover(surface.vertices, surface.triangles, max_overestimate_ - extra, kMaxVoxels, cache_));
+  set.overestimate += extra;
+  return set;
+}
+
+Aabb SpheresBackend::addRobotGeometry(const SolidShape& shape, const BodyRef& owner,
+                                      const Eigen::Isometry3d& pose) {
+  SphereTree set;
+  try {
+    set = coverOf(shape);
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const InputError*>(&e) != nullptr) throw;
+    throw InputError(where_, "link '" + robot().linkName(owner.index) + "': " + e.what());
+  }
+  const Aabb box = boundsOf(set);
+  link_parts_[{owner.index, owner.body}].push_back({static_cast<int>(geometries_.size()), pose});
+  geometries_.emplace_back(std::move(set));
+  return box;
+}
+
+Aabb SpheresBackend::addGeometry(const SolidShape& shape) {
+  Aabb box;
+  if (const auto* prism = std::get_if<ConvexPrism>(&shape)) {
+    for (const Eigen::Vector3d& v : prism->vertices) box.extend(v);
+    geometries_.emplace_back(ObstacleSolid(makePolytope(*prism)));
+  } else if (const auto* m = std::get_if<Mesh>(&shape)) {
+    const auto mesh = mesh::loadMesh(m->file, m->scale);
+    for (const Eigen::Vector3d& v : mesh->vertices) box.extend(v);
+    geometries_.emplace_back(
+        ObstacleSolid(std::make_shared<const TriangleTree>(mesh->vertices, mesh->triangles)));
+  } else {
+    std::visit(
+        [&](const auto& primitive) {
+          using T = std::decay_t<decltype(primitive)>;
+          if constexpr (!std::is_same_v<T, ConvexPrism> && !std::is_same_v<T, Mesh>) {
+            box = *primitiveBounds(Shape(primitive));
+            geometries_.emplace_back(ObstacleSolid(primitive));
+          }
+        },
+        shape);
+  }
+  return box;
+}
+
+std::string SpheresBackend::approximationOf(const BodyRef& body, const Shape& shape) const {
+  const auto parts = link_parts_.find({body.index, body.body});
+  if (body.kind != BodyRef::Kind::RobotLink || parts == link_parts_.end() ||
+      std::holds_alternative<Sphere>(shape))
+    return "";
+  std::size_t count = 0;
+  double overestimate = 0.0;
+  for (const Placed& part : parts->second) {
+    const auto& set = std::get<SphereTree>(geometries_[std::size_t(part.geometry)]);
+    count += set.size();
+    overestimate = std::max(overestimate, set.overestimate);
+  }
+  std::ostringstream text;
+  text << count << " spheres containing the " << shapeKindName(shape) << " (reaching at most " << overestimate
+       << " beyond it)";
+  return text.str();
+}
+
+std::size_t SpheresBackend::sphereCount() const {
+  std::size_t count = 0;
+  for (const auto& geometry : geometries_) {
+    if (const auto* set = std::get_if<SphereTree>(&geometry)) count += set->size();
+  }
+  return count;
+}
+
+double SpheresBackend::largestOverestimate() const {
+  double largest = 0.0;
+  for (const auto& geometry : geometries_) {
+    if (const auto* set = std::get_if<SphereTree>(&geometry)) largest = std::max(largest, set->overestimate);
+  }
+  return largest;
+}
+
+std::vector<Eigen::Vector4d> SpheresBackend::linkSpheres(int link) const {
+  std::vector<Eigen::Vector4d> out;
+  for (const auto& [key, parts] : link_parts_) {
+    if (key.first != link) continue;
+    for (const Placed& part : parts) {
+      const auto& set = std::get<SphereTree>(geometries_[std::size_t(part.geometry)]);
+      for (std::size_t i = 0; i < set.size(); ++i) {
+        const Eigen::Vector3d c = part.pose * Eigen::Vector3d(set.x[i], set.y[i], set.z[i]);
+        out.emplace_back(c.x(), c.y(), c.z(), set.r[i]);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace varplan::spheres

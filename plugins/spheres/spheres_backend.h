@@ -1,0 +1,64 @@
+#pragma once
+/** \file
+ * \brief Collision backend that models robot links by spheres containing them and keeps
+ *  obstacles exact.
+ */
+#include <filesystem>
+#include <map>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "obstacle_shape.h"
+#include "sphere_tree.h"
+#include "varplan/kit/spatial/part_backend.h"
+
+namespace varplan::spheres {
+
+/** \brief Every link solid as a set of spheres whose union contains it (sphere_cover.h), every
+ *  obstacle exact: a distance is never larger than the true one, and never smaller by more than
+ *  the stated overestimate, so a path certified here is certified for the true geometry.
+ *
+ * Parameters (collision_backend.spheres): max_overestimate (world units; 0 derives 1 % of the
+ * robot's reach) and cache (covers kept under cacheDirectory()). Mesh obstacles are surfaces,
+ * as in fcl: a sphere touching one reports 0 with the depth unknown. */
+class SpheresBackend final : public PartBackend {
+ public:
+  SpheresBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);
+  std::string name() const override { return "spheres"; }
+  std::string approximationOf(const BodyRef& body, const Shape& shape) const override;
+
+  /** \brief The overestimate the covers were built for (world units). */
+  double maxOverestimate() const { return max_overestimate_; }
+  /** \brief All robot spheres, and the largest overestimate any link's cover has. */
+  std::size_t sphereCount() const;
+  double largestOverestimate() const;
+  /** \brief The spheres of one robot link, in the link frame (x, y, z, radius). */
+  std::vector<Eigen::Vector4d> linkSpheres(int link) const;
+
+ protected:
+  Aabb addGeometry(const SolidShape& shape) override;
+  Aabb addRobotGeometry(const SolidShape& shape, const BodyRef& owner,
+                        const Eigen::Isometry3d& pose) override;
+  PairDistance pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                            const Eigen::Isometry3d& pose_b) const override;
+  PairDistance pairDistanceBelow(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                                 const Eigen::Isometry3d& pose_b, double bound) const override;
+  bool pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                    const Eigen::Isometry3d& pose_b) const override;
+
+ private:
+  SphereTree coverOf(const SolidShape& shape) const;
+
+  double max_overestimate_ = 0.0;
+  std::filesystem::path cache_;
+  std::string where_;  ///< where max_overestimate came from, for errors
+  std::vector<std::variant<SphereTree, ObstacleSolid>> geometries_;
+  struct Placed {
+    int geometry;
+    Eigen::Isometry3d pose;
+  };
+  std::map<std::pair<int, int>, std::vector<Placed>> link_parts_;  ///< (link, body) -> its solids
+};
+
+}  // namespace varplan::spheres

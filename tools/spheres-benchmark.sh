@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The report of docs/spheres.md: every staged MotionBenchMaker Panda and UR5 problem, one
+# `varplan bench` run (1 seed, the defaults) of the default pipeline with spheres and with
+# bullet, and ompl:RRTConnect+simplifyMax with spheres, every path audited by fcl (the true
+# meshes); then, in a second run, the default pipeline with fcl and with spheres on the first
+# Panda problem of each kind (fcl's mesh queries make a run take a minute: all 56 would take
+# hours here). Usage: bash tools/spheres-benchmark.sh [OUT] (build/spheres-report)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-build/spheres-report}
+varplan=build/release/bin/varplan
+mkdir -p "$out/mbm"
+problems=() firsts=()
+for robot in panda ur5; do
+  urdf=robots/panda/panda.urdf srdf=robots/panda/panda.srdf
+  if [ "$robot" = ur5 ]; then urdf=robots/ur5_robotiq85/ur5.urdf srdf=robots/ur5_robotiq85/ur5.srdf; fi
+  for dir in problems/mbm/$robot/*/; do
+    for scene in "$dir"scene*.yaml; do
+      n=$(basename "$scene" .yaml); n=${n#scene}
+      problem="$out/mbm/$(basename "$dir")_$n.yaml"
+      if $varplan import-moveit "$scene" "${dir}request$n.yaml" --robot "$urdf" --srdf "$srdf" -o "$problem" \
+        > /dev/null 2> "$problem.import.txt"; then
+        problems+=("$problem")
+        if [ "$robot" = panda ] && [ "$n" = 0001 ]; then firsts+=("$problem"); fi
+      fi
+    done
+  done
+done
+omplmax="plugins.seed=ompl;seed_planner.ompl.planner=RRTConnect;seed_planner.ompl.simplify=max"
+omplmax="$omplmax;plugins.solver=none;plugins.shortener=none"
+# Sphere covers are generated once (and cached) before the timed runs.
+$varplan check "${problems[0]}" --set plugins.collision=spheres > /dev/null
+$varplan check "$(ls "$out"/mbm/*_ur5_0001.yaml | head -1)" --set plugins.collision=spheres > /dev/null
+$varplan bench "${problems[@]}" --seeds 1 --quiet --audit-backend fcl \
+  --pipeline "default+spheres=plugins.collision=spheres" --pipeline "default+bullet=plugins.collision=bullet" \
+  --pipeline "ompl:RRTConnect+simplifyMax+spheres=$omplmax;plugins.collision=spheres" \
+  --rows "$out/rows.jsonl" --summary "$out/summary.md" > /dev/null
+$varplan bench "${firsts[@]}" --seeds 1 --quiet --audit-backend fcl \
+  --pipeline "default+spheres=plugins.collision=spheres" --pipeline "default+fcl=plugins.collision=fcl" \
+  --rows "$out/fcl_rows.jsonl" --summary "$out/fcl_summary.md" > /dev/null
+for robot in panda ur5; do
+  echo "## MotionBenchMaker $robot (staged problems), audited by fcl"
+  grep "_${robot}_" "$out/rows.jsonl" > "$out/${robot}_rows.jsonl" || true
+  /usr/bin/python3 tools/spheres-report.py "$out/${robot}_rows.jsonl"
+  echo
+done
+echo "## Panda, first problem of each kind: fcl against spheres"
+/usr/bin/python3 tools/spheres-report.py "$out/fcl_rows.jsonl"
