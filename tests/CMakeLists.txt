@@ -245,6 +245,8 @@ endif()
 add_test(NAME tools.seed_benchmark_formatter COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/seed-benchmark.py --varplan $<TARGET_FILE:varplan> --seeds 2 ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml | grep -q '| six_link_five_obstacles | 6 | 2/2 |'")
 add_test(NAME bad_input.unknown_shortener COMMAND ${expect} 2 "--set plugins.shortener=shortcat: unknown shortener plugin 'shortcat'. available: shortcut"
   $<TARGET_FILE:varplan> plan ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --quiet --set plugins.shortener=shortcat)
+# --pipeline alone runs just that pipeline (the built-in default list only without one).
+add_test(NAME cli.bench_custom_pipeline_alone COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/two_link_one_obstacle.yaml --seeds 1 --quiet --pipeline alone=plugins.solver=none --rows ${CMAKE_CURRENT_BINARY_DIR}/alone_rows.jsonl > /dev/null && test $(grep -c '\"pipeline\":\"alone\"' ${CMAKE_CURRENT_BINARY_DIR}/alone_rows.jsonl) -eq 1 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/alone_rows.jsonl) -eq 1")
 add_test(NAME bad_input.bench.unknown_pipeline COMMAND ${expect} 2 "--pipelines rrt: unknown pipeline"
   $<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --pipelines rrt)
 add_test(NAME bad_input.ompl.unknown_planner COMMAND ${expect} 2 "--set seed_planner.ompl.planner=RRTx: seed_planner.ompl.planner: must be one of: BITstar, BKPIECE1, BiEST"

@@ -11,19 +11,7 @@ varplan=build/release/bin/varplan
 mkdir -p "$out/mbm"
 planar=()
 for i in $(seq 60 119); do planar+=("problems/benchmark/planar/problems/p$(printf %03d "$i").yaml"); done
-spatial=()
-for robot in panda ur5; do
-  urdf=robots/panda/panda.urdf srdf=robots/panda/panda.srdf
-  if [ "$robot" = ur5 ]; then urdf=robots/ur5_robotiq85/ur5.urdf srdf=robots/ur5_robotiq85/ur5.srdf; fi
-  for dir in problems/mbm/$robot/*/; do
-    for scene in "$dir"scene*.yaml; do
-      n=$(basename "$scene" .yaml); n=${n#scene}
-      problem="$out/mbm/$(basename "$dir")_$n.yaml"
-      if $varplan import-moveit "$scene" "${dir}request$n.yaml" --robot "$urdf" --srdf "$srdf" -o "$problem" \
-        > /dev/null 2> "$problem.import.txt"; then spatial+=("$problem"); fi
-    done
-  done
-done
+mapfile -t spatial < <(bash tools/import-staged-mbm.sh "$out" panda ur5)
 pipelines=default,ompl:RRTConnect+simplifyMax
 $varplan bench "${planar[@]}" --seeds 1 --quiet --pipelines $pipelines \
   --rows "$out/planar_rows.jsonl" --summary "$out/planar_summary.md" > /dev/null

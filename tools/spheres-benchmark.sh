@@ -9,28 +9,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-build/spheres-report}
 varplan=build/release/bin/varplan
-mkdir -p "$out/mbm"
-problems=() firsts=()
-for robot in panda ur5; do
-  urdf=robots/panda/panda.urdf srdf=robots/panda/panda.srdf
-  if [ "$robot" = ur5 ]; then urdf=robots/ur5_robotiq85/ur5.urdf srdf=robots/ur5_robotiq85/ur5.srdf; fi
-  for dir in problems/mbm/$robot/*/; do
-    for scene in "$dir"scene*.yaml; do
-      n=$(basename "$scene" .yaml); n=${n#scene}
-      problem="$out/mbm/$(basename "$dir")_$n.yaml"
-      if $varplan import-moveit "$scene" "${dir}request$n.yaml" --robot "$urdf" --srdf "$srdf" -o "$problem" \
-        > /dev/null 2> "$problem.import.txt"; then
-        problems+=("$problem")
-        if [ "$robot" = panda ] && [ "$n" = 0001 ]; then firsts+=("$problem"); fi
-      fi
-    done
-  done
+mapfile -t problems < <(bash tools/import-staged-mbm.sh "$out" panda ur5)
+firsts=()
+for problem in "${problems[@]}"; do
+  case $problem in *_panda_0001.yaml) firsts+=("$problem") ;; esac
 done
 omplmax="plugins.seed=ompl;seed_planner.ompl.planner=RRTConnect;seed_planner.ompl.simplify=max"
 omplmax="$omplmax;plugins.solver=none;plugins.shortener=none"
 # Sphere covers are generated once (and cached) before the timed runs.
-$varplan check "${problems[0]}" --set plugins.collision=spheres > /dev/null
-$varplan check "$(ls "$out"/mbm/*_ur5_0001.yaml | head -1)" --set plugins.collision=spheres > /dev/null
+$varplan check "${problems[0]}" --set plugins.collision=spheres > /dev/null || true
+$varplan check "$(ls "$out"/mbm/*_ur5_0001.yaml | head -1)" --set plugins.collision=spheres > /dev/null || true
 $varplan bench "${problems[@]}" --seeds 1 --quiet --audit-backend fcl \
   --pipeline "default+spheres=plugins.collision=spheres" --pipeline "default+bullet=plugins.collision=bullet" \
   --pipeline "ompl:RRTConnect+simplifyMax+spheres=$omplmax;plugins.collision=spheres" \

@@ -14,8 +14,11 @@
 namespace varplan::spheres {
 namespace {
 
-/** The derived max_overestimate: this fraction of the robot's reach (about 1 cm on the Panda). */
+/** The derived max_overestimate: this fraction of the robot's reach (about 1 cm on the Panda),
+ *  and for a solid smaller than ten times that, this fraction of its own size (a fingertip's
+ *  spheres then stay within millimetres of it: grasp goals lie that close to their objects). */
 constexpr double kReachFraction = 0.01;
+constexpr double kSizeFraction = 0.1;
 /** Voxels one cover may use (about 10 bytes each while it is built). */
 constexpr std::size_t kMaxVoxels = std::size_t(1) << 23;
 /** Sides of the prism that replaces a cylinder: it circumscribes the cylinder. */
@@ -106,7 +109,8 @@ SpheresBackend::SpheresBackend(const RobotModel& robot, const World& world, cons
     : PartBackend(robot, world, options) {
   const ParameterSet& p = options.parameters;
   max_overestimate_ = p.has("max_overestimate") ? p.getDouble("max_overestimate") : 0.0;
-  if (max_overestimate_ == 0.0) max_overestimate_ = kReachFraction * robotReach(robot);
+  derived_ = max_overestimate_ == 0.0;
+  if (derived_) max_overestimate_ = kReachFraction * robotReach(robot);
   if (!(max_overestimate_ > 0.0)) {
     throw InputError(p.has("max_overestimate") ? p.where("max_overestimate") : "collision_backend.spheres",
                      "the robot has no collision geometry to derive max_overestimate from; give it");
@@ -116,10 +120,14 @@ SpheresBackend::SpheresBackend(const RobotModel& robot, const World& world, cons
   buildParts();
 }
 
+double SpheresBackend::budgetFor(double size) const {
+  return derived_ ? std::min(max_overestimate_, kSizeFraction * size) : max_overestimate_;
+}
+
 SphereTree SpheresBackend::coverOf(const SolidShape& shape) const {
   if (const auto* s = std::get_if<Sphere>(&shape)) return toSet({{Eigen::Vector4d(0, 0, 0, s->radius)}, 0.0});
   if (const auto* c = std::get_if<Capsule>(&shape))
-    return toSet(coverCapsule(c->radius, c->length, 0.5 * max_overestimate_));
+    return toSet(coverCapsule(c->radius, c->length, 0.5 * budgetFor(2.0 * c->radius + c->length)));
   Triangles surface;
   double extra = 0.0;  // how far the surface lies outside the shape
   if (const auto* b = std::get_if<Box>(&shape)) {
@@ -134,8 +142,11 @@ SphereTree SpheresBackend::coverOf(const SolidShape& shape) const {
     const auto& prism = std::get<ConvexPrism>(shape);
     surface = {prism.vertices, prism.triangles};
   }
-  SphereTree set = toSet(
-      cachedSurfaceCover(surface.vertices, surface.triangles, max_overestimate_ - extra, kMaxVoxels, cache_));
+  Aabb box;
+  for (const Eigen::Vector3d& v : surface.vertices) box.extend(v);
+  const double budget = budgetFor((box.hi - box.lo).norm());
+  SphereTree set =
+      toSet(cachedSurfaceCover(surface.vertices, surface.triangles, budget - extra, kMaxVoxels, cache_));
   set.overestimate += extra;
   return set;
 }

@@ -20,7 +20,7 @@ namespace varplan::spheres {
  *  the stated overestimate, so a path certified here is certified for the true geometry.
  *
  * Parameters (collision_backend.spheres): max_overestimate (world units; 0 derives 1 % of the
- * robot's reach) and cache (covers kept under cacheDirectory()). Mesh obstacles are surfaces,
+ * robot's reach, at most 10 % of each solid's size) and cache (covers kept under cacheDirectory()). Mesh obstacles are surfaces,
  * as in fcl: a sphere touching one reports 0 with the depth unknown. */
 class SpheresBackend final : public PartBackend {
  public:
@@ -49,8 +49,11 @@ class SpheresBackend final : public PartBackend {
 
  private:
   SphereTree coverOf(const SolidShape& shape) const;
+  /** The overestimate allowed for a solid of this size (bounding-box diagonal). */
+  double budgetFor(double size) const;
 
   double max_overestimate_ = 0.0;
+  bool derived_ = false;  ///< max_overestimate was 0: derived from the robot, and per solid from its size
   std::filesystem::path cache_;
   std::string where_;  ///< where max_overestimate came from, for errors
   std::vector<std::variant<SphereTree, ObstacleSolid>> geometries_;

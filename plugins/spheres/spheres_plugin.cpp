@@ -8,7 +8,7 @@ VARPLAN_REGISTER_PLUGINS(registrar) {
       {ParameterSpec{
            "max_overestimate", 0.0,
            "largest distance (world units) by which a link's spheres may reach beyond it; 0: 1 % of "
-           "the robot's reach"}
+           "the robot's reach, at most 10 % of each link solid's size"}
            .atLeast(0.0),
        ParameterSpec{"cache", true,
                      "keep generated spheres under $XDG_CACHE_HOME/varplan (else ~/.cache/varplan)"}},

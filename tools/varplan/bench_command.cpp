@@ -16,9 +16,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+const char* const kDefaultPipelines = "default,paper,ompl:RRTConnect+simplifyMax,straight+smooth";
+
 struct BenchArguments {
   std::vector<std::string> problems;
-  std::string pipelines = "default,paper,ompl:RRTConnect+simplifyMax,straight+smooth";
+  /** The built-in pipelines; unset (empty) with no --pipeline: kDefaultPipelines. */
+  std::string pipelines;
   std::vector<std::string> custom;  ///< NAME=key=value;key=value
   int seeds = 5;
   std::string backend;         ///< one collision backend for every run and the audit; empty: each problem's
@@ -53,7 +56,9 @@ int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
   return guarded(err, [&] {
     if (args.list) return listPipelines(out);
     if (args.problems.empty()) throw InputError("bench", "no problem files given");
-    const std::vector<Pipeline> pipelines = selectPipelines(args.pipelines, args.custom);
+    // Custom pipelines alone replace the default list: a user naming them wants just those.
+    const std::string builtin = args.pipelines.empty() && args.custom.empty() ? kDefaultPipelines : args.pipelines;
+    const std::vector<Pipeline> pipelines = selectPipelines(builtin, args.custom);
     const PluginRegistry registry = loadRegistry();
     const fs::path self = fs::read_symlink("/proc/self/exe");
     const fs::path scratch = fs::temp_directory_path() / ("varplan-bench-" + std::to_string(getpid()));
@@ -102,7 +107,9 @@ Command addBenchCommand(CLI::App& app) {
       "bench",
       "problems x pipelines x seeds; every path audited by one backend; rows and a Markdown summary");
   cmd->add_option("problems", args->problems, "problem YAML files");
-  cmd->add_option("--pipelines", args->pipelines, "comma-separated built-in pipelines (see --list)");
+  cmd->add_option("--pipelines", args->pipelines,
+                  std::string("comma-separated built-in pipelines (see --list); default ") + kDefaultPipelines +
+                      " unless --pipeline is given");
   cmd->add_option("--pipeline", args->custom, "a custom pipeline NAME=key=value;key=value (repeatable)");
   cmd->add_option("--seeds", args->seeds, "RNG seeds 1..N per problem and pipeline (default 5)")
       ->check(CLI::Range(1, 100000));
