@@ -68,7 +68,7 @@ def plugin_allows(name, header, local):
         return True
     if re.match(r"varplan/(plugin|kit)/", header):
         return True
-    return header == "mesh_loader.h" and name.split("/")[1] in ("fcl", "bullet", "urdf", "mesh_loader")
+    return header == "mesh_loader.h" and name.split("/")[1] in ("fcl", "bullet", "spheres", "urdf", "mesh_loader")
 
 
 def self_test():

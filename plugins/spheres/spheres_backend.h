@@ -20,8 +20,8 @@ namespace varplan::spheres {
  *  the stated overestimate, so a path certified here is certified for the true geometry.
  *
  * Parameters (collision_backend.spheres): max_overestimate (world units; 0 derives 1 % of the
- * robot's reach, at most 10 % of each solid's size) and cache (covers kept under cacheDirectory()). Mesh obstacles are surfaces,
- * as in fcl: a sphere touching one reports 0 with the depth unknown. */
+ * robot's reach, at most 10 % of each solid's size) and cache (covers kept under cacheDirectory()). Mesh
+ * obstacles are surfaces, as in fcl: a sphere touching one reports 0 with the depth unknown. */
 class SpheresBackend final : public PartBackend {
  public:
   SpheresBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);

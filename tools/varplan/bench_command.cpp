@@ -57,7 +57,8 @@ int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
     if (args.list) return listPipelines(out);
     if (args.problems.empty()) throw InputError("bench", "no problem files given");
     // Custom pipelines alone replace the default list: a user naming them wants just those.
-    const std::string builtin = args.pipelines.empty() && args.custom.empty() ? kDefaultPipelines : args.pipelines;
+    const std::string builtin =
+        args.pipelines.empty() && args.custom.empty() ? kDefaultPipelines : args.pipelines;
     const std::vector<Pipeline> pipelines = selectPipelines(builtin, args.custom);
     const PluginRegistry registry = loadRegistry();
     const fs::path self = fs::read_symlink("/proc/self/exe");
@@ -108,8 +109,8 @@ Command addBenchCommand(CLI::App& app) {
       "problems x pipelines x seeds; every path audited by one backend; rows and a Markdown summary");
   cmd->add_option("problems", args->problems, "problem YAML files");
   cmd->add_option("--pipelines", args->pipelines,
-                  std::string("comma-separated built-in pipelines (see --list); default ") + kDefaultPipelines +
-                      " unless --pipeline is given");
+                  std::string("comma-separated built-in pipelines (see --list); default ") +
+                      kDefaultPipelines + " unless --pipeline is given");
   cmd->add_option("--pipeline", args->custom, "a custom pipeline NAME=key=value;key=value (repeatable)");
   cmd->add_option("--seeds", args->seeds, "RNG seeds 1..N per problem and pipeline (default 5)")
       ->check(CLI::Range(1, 100000));
