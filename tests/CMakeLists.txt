@@ -39,7 +39,7 @@ add_test(NAME cli.bench_smoke COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJ
 # A run that aborts or hangs costs its row, never the bench: the rows after it still run.
 add_test(NAME cli.bench_survives_aborting_and_hanging_runs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_survives_test.sh $<TARGET_FILE:varplan>
-          ${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/survival_rows.jsonl)
 set_tests_properties(cli.bench_survives_aborting_and_hanging_runs PROPERTIES TIMEOUT 120)
 # The audit backend differs from the planning one, and the formatters over bench rows run.

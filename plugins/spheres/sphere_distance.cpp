@@ -70,6 +70,8 @@ struct TreeToTree {
     for (int i = na.first; i < na.first + na.count; ++i) {
       const Eigen::Vector3d c =
           to_b * Eigen::Vector3d(a.x[std::size_t(i)], a.y[std::size_t(i)], a.z[std::size_t(i)]);
+      if ((c - nb.centre).norm() - a.r[std::size_t(i)] - nb.radius >= best.distance)
+        continue;  // none of b's can win
       for (int j = nb.first; j < nb.first + nb.count; ++j) {
         const Eigen::Vector3d cb(b.x[std::size_t(j)], b.y[std::size_t(j)], b.z[std::size_t(j)]);
         const double distance = (c - cb).norm() - a.r[std::size_t(i)] - b.r[std::size_t(j)];

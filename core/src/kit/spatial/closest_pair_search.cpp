@@ -45,13 +45,18 @@ DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vect
     const double lower = gap(robot_boxes[std::size_t(a)], robot_boxes[std::size_t(b)]) - 2.0 * padding;
     if (lower <= ignore_above) candidates.push_back({lower, {a, b, true}});
   }
-  std::sort(candidates.begin(), candidates.end(), [](const Bounded& x, const Bounded& y) {
-    return x.lower < y.lower || (x.lower == y.lower && std::tie(x.pair.self, x.pair.a, x.pair.b) <
+  // A heap, not a sort: the search usually stops after a few pairs. The order is total (ties
+  // by pair), so pairs are visited exactly as a sort would order them.
+  auto later = [](const Bounded& x, const Bounded& y) {
+    return x.lower > y.lower || (x.lower == y.lower && std::tie(x.pair.self, x.pair.a, x.pair.b) >
                                                            std::tie(y.pair.self, y.pair.a, y.pair.b));
-  });
+  };
+  std::make_heap(candidates.begin(), candidates.end(), later);
   DistanceResult best;
   best.distance = std::numeric_limits<double>::infinity();
-  for (const Bounded& candidate : candidates) {
+  for (auto end = candidates.end(); end != candidates.begin(); --end) {
+    std::pop_heap(candidates.begin(), end, later);
+    const Bounded& candidate = *(end - 1);
     if (candidate.lower >= best.distance) break;
     DistanceResult result = exact(candidate.pair, best.distance);
     if (result.distance < best.distance) best = std::move(result);
