@@ -147,7 +147,7 @@ set(bad_input_cases
   "too_many_links|${bad}/too_many_links.yaml|too_many_links_robot.yaml:3:17: planar_chain.link_lengths: has 300 links. at most 256 are supported"
   "urdf_too_many_links|${bad}/spatial/urdf_too_many_links.yaml|too_many_links.urdf:3: the robot has 1100 links. at most 1024 are supported"
   "spheres_negative_overestimate|${bad}/spatial/spheres_negative_overestimate.yaml|spheres_negative_overestimate.yaml:11:23: collision_backend.spheres.max_overestimate: must be >= 0, got -0.01"
-  "spheres_absurd_overestimate|${bad}/spatial/spheres_absurd_overestimate.yaml|spheres_absurd_overestimate.yaml:11:23: link 'base': covering it takes [0-9]+ voxels")
+  "spheres_absurd_overestimate|${bad}/spatial/spheres_absurd_overestimate.yaml|spheres_absurd_overestimate.yaml:11:23: link 'base': covering it takes .+ voxels of edge")
 foreach(case IN LISTS bad_input_cases)
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)

@@ -27,7 +27,7 @@ struct SphereCover {
  * is the other third); spheres are picked greedily, shallowest uncovered voxel
  * first (of the candidates that cover it, the one covering most), until every solid voxel cube lies inside
  * one, and each shrunk to the voxels it covered. Every point of the union lies within max_overestimate of the
- * surface or enclosed volume. Throws std::runtime_error when the grid would exceed max_voxels. */
+ * surface or enclosed volume. Throws TooManyVoxels (voxel_grid.h) when the grid would exceed max_voxels. */
 SphereCover coverSurface(const std::vector<Eigen::Vector3d>& vertices,
                          const std::vector<std::array<int, 3>>& triangles, double max_overestimate,
                          std::size_t max_voxels);

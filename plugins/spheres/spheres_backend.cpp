@@ -10,6 +10,7 @@
 #include "sphere_cache.h"
 #include "sphere_cover.h"
 #include "varplan/plugin/errors.h"
+#include "voxel_grid.h"
 
 namespace varplan::spheres {
 namespace {
@@ -156,8 +157,7 @@ Aabb SpheresBackend::addRobotGeometry(const SolidShape& shape, const BodyRef& ow
   SphereTree set;
   try {
     set = coverOf(shape);
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const InputError*>(&e) != nullptr) throw;
+  } catch (const TooManyVoxels& e) {  // the budget's fault: named at the key (a mesh's own errors pass)
     throw InputError(where_, "link '" + robot().linkName(owner.index) + "': " + e.what());
   }
   const Aabb box = boundsOf(set);

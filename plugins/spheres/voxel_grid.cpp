@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -49,9 +50,10 @@ VoxelGrid::VoxelGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, doubl
   const Eigen::Array3d cells = ((hi - lo) / h).array().ceil() + 1.0 + 2.0 * kMargin;
   const double count = cells.prod();
   if (!(count <= static_cast<double>(max_voxels))) {
-    throw std::runtime_error("covering it takes " + std::to_string(static_cast<long long>(count)) +
-                             " voxels of " + std::to_string(h) + " m (at most " + std::to_string(max_voxels) +
-                             " allowed): raise max_overestimate");
+    std::ostringstream text;
+    text << "covering it takes " << count << " voxels of edge " << h << " (at most " << max_voxels
+         << " allowed): raise max_overestimate";
+    throw TooManyVoxels(text.str());
   }
   n = cells.cast<int>();
   origin = lo - kMargin * h * Eigen::Vector3d::Ones();

@@ -5,18 +5,24 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Core>
 
 namespace varplan::spheres {
 
+/** \brief What a grid that would exceed its voxel budget throws. */
+struct TooManyVoxels : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /** \brief Voxels of edge h around a box, two voxels of margin on every side; each voxel
  *  unknown, touching the surface, or known outside. */
 struct VoxelGrid {
   enum State : std::uint8_t { Unknown, Surface, Outside };
 
-  /** \brief Throws std::runtime_error when the grid would hold more than max_voxels. */
+  /** \brief Throws TooManyVoxels when the grid would hold more than max_voxels. */
   VoxelGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double h, std::size_t max_voxels);
 
   std::size_t index(int i, int j, int k) const {
