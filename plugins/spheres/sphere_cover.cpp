@@ -76,9 +76,9 @@ struct Greedy {
   double half_diagonal;
 
   double reach(std::size_t u) const { return depth[u] + slack; }
-  bool covers(std::size_t u, const Eigen::Vector3d& centre_u, std::size_t w, double radius) const {
-    (void)u;
-    return (grid.centre(w) - centre_u).norm() + half_diagonal <= radius;
+  /** The distance from a point to the farthest corner of voxel w's cube (at most). */
+  double farCorner(const Eigen::Vector3d& point, std::size_t w) const {
+    return (grid.centre(w) - point).norm() + half_diagonal;
   }
 
   /** Uncovered solid voxels the sphere about u of the given radius would cover (every other
@@ -87,17 +87,15 @@ struct Greedy {
     const Eigen::Vector3d c = grid.centre(u);
     int count = 0;
     grid.forEachNear(grid.cellOf(u), radius, 2, [&](std::size_t w) {
-      if (grid.solid(w) && !covered[w] && covers(u, c, w, radius)) ++count;
+      if (grid.solid(w) && !covered[w] && farCorner(c, w) <= radius) ++count;
     });
     return count;
   }
 
   std::size_t bestCandidateFor(std::size_t v, double deepest) const {
-    const Eigen::Vector3d cv = grid.centre(v);
     std::vector<std::pair<double, std::size_t>> candidates;  // (-reach, voxel)
     grid.forEachNear(grid.cellOf(v), deepest + slack, 1, [&](std::size_t u) {
-      if (grid.solid(u) && (grid.centre(u) - cv).norm() + half_diagonal <= reach(u))
-        candidates.emplace_back(-reach(u), u);
+      if (grid.solid(u) && farCorner(grid.centre(u), v) <= reach(u)) candidates.emplace_back(-reach(u), u);
     });
     const std::size_t keep = std::min<std::size_t>(candidates.size(), kCandidatesCounted);
     std::partial_sort(candidates.begin(), candidates.begin() + std::ptrdiff_t(keep), candidates.end());
@@ -119,7 +117,7 @@ struct Greedy {
     double needed = half_diagonal;
     grid.forEachNear(grid.cellOf(u), reach(u), 1, [&](std::size_t w) {
       if (!grid.solid(w) || covered[w]) return;
-      const double corner = (grid.centre(w) - c).norm() + half_diagonal;
+      const double corner = farCorner(c, w);
       if (corner <= reach(u)) {
         covered[w] = 1;
         needed = std::max(needed, corner);

@@ -152,8 +152,7 @@ SphereTree SpheresBackend::coverOf(const SolidShape& shape) const {
   return set;
 }
 
-Aabb SpheresBackend::addRobotGeometry(const SolidShape& shape, const BodyRef& owner,
-                                      const Eigen::Isometry3d& pose) {
+Aabb SpheresBackend::addRobotGeometry(const SolidShape& shape, const BodyRef& owner) {
   SphereTree set;
   try {
     set = coverOf(shape);
@@ -161,7 +160,7 @@ Aabb SpheresBackend::addRobotGeometry(const SolidShape& shape, const BodyRef& ow
     throw InputError(where_, "link '" + robot().linkName(owner.index) + "': " + e.what());
   }
   const Aabb box = boundsOf(set);
-  link_parts_[{owner.index, owner.body}].push_back({static_cast<int>(geometries_.size()), pose});
+  link_parts_[{owner.index, owner.body}].push_back(static_cast<int>(geometries_.size()));
   geometries_.emplace_back(std::move(set));
   return box;
 }
@@ -197,8 +196,8 @@ std::string SpheresBackend::approximationOf(const BodyRef& body, const Shape& sh
     return "";
   std::size_t count = 0;
   double overestimate = 0.0;
-  for (const Placed& part : parts->second) {
-    const auto& set = std::get<SphereTree>(geometries_[std::size_t(part.geometry)]);
+  for (int geometry : parts->second) {
+    const auto& set = std::get<SphereTree>(geometries_[std::size_t(geometry)]);
     count += set.size();
     overestimate = std::max(overestimate, set.overestimate);
   }
@@ -208,35 +207,12 @@ std::string SpheresBackend::approximationOf(const BodyRef& body, const Shape& sh
   return text.str();
 }
 
-std::size_t SpheresBackend::sphereCount() const {
-  std::size_t count = 0;
-  for (const auto& geometry : geometries_) {
-    if (const auto* set = std::get_if<SphereTree>(&geometry)) count += set->size();
-  }
-  return count;
-}
-
 double SpheresBackend::largestOverestimate() const {
   double largest = 0.0;
   for (const auto& geometry : geometries_) {
     if (const auto* set = std::get_if<SphereTree>(&geometry)) largest = std::max(largest, set->overestimate);
   }
   return largest;
-}
-
-std::vector<Eigen::Vector4d> SpheresBackend::linkSpheres(int link) const {
-  std::vector<Eigen::Vector4d> out;
-  for (const auto& [key, parts] : link_parts_) {
-    if (key.first != link) continue;
-    for (const Placed& part : parts) {
-      const auto& set = std::get<SphereTree>(geometries_[std::size_t(part.geometry)]);
-      for (std::size_t i = 0; i < set.size(); ++i) {
-        const Eigen::Vector3d c = part.pose * Eigen::Vector3d(set.x[i], set.y[i], set.z[i]);
-        out.emplace_back(c.x(), c.y(), c.z(), set.r[i]);
-      }
-    }
-  }
-  return out;
 }
 
 }  // namespace varplan::spheres

@@ -28,18 +28,12 @@ class SpheresBackend final : public PartBackend {
   std::string name() const override { return "spheres"; }
   std::string approximationOf(const BodyRef& body, const Shape& shape) const override;
 
-  /** \brief The overestimate the covers were built for (world units). */
-  double maxOverestimate() const { return max_overestimate_; }
-  /** \brief All robot spheres, and the largest overestimate any link's cover has. */
-  std::size_t sphereCount() const;
+  /** \brief The largest overestimate any link's cover has. */
   double largestOverestimate() const;
-  /** \brief The spheres of one robot link, in the link frame (x, y, z, radius). */
-  std::vector<Eigen::Vector4d> linkSpheres(int link) const;
 
  protected:
   Aabb addGeometry(const SolidShape& shape) override;
-  Aabb addRobotGeometry(const SolidShape& shape, const BodyRef& owner,
-                        const Eigen::Isometry3d& pose) override;
+  Aabb addRobotGeometry(const SolidShape& shape, const BodyRef& owner) override;
   PairDistance pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                             const Eigen::Isometry3d& pose_b) const override;
   PairDistance pairDistanceBelow(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
@@ -57,11 +51,7 @@ class SpheresBackend final : public PartBackend {
   std::filesystem::path cache_;
   std::string where_;  ///< where max_overestimate came from, for errors
   std::vector<std::variant<SphereTree, ObstacleSolid>> geometries_;
-  struct Placed {
-    int geometry;
-    Eigen::Isometry3d pose;
-  };
-  std::map<std::pair<int, int>, std::vector<Placed>> link_parts_;  ///< (link, body) -> its solids
+  std::map<std::pair<int, int>, std::vector<int>> link_parts_;  ///< (link, body) -> its geometries
 };
 
 }  // namespace varplan::spheres

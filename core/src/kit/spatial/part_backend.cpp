@@ -44,7 +44,7 @@ void PartBackend::buildParts() {
       for (const SolidPart& part : parts) {
         const int id = static_cast<int>(robot_parts_.size() + obstacle_parts_.size());
         const BodyRef owner{BodyRef::Kind::RobotLink, link, b};
-        const Aabb box = addRobotGeometry(part.shape, owner, part.pose);
+        const Aabb box = addRobotGeometry(part.shape, owner);
         robot_parts_.push_back({owner, id, part.pose, box});
       }
     }

@@ -53,12 +53,10 @@ class PartBackend : public CollisionBackend {
 
   /** \brief Stores the backend's geometry for a solid and returns its bounds in its frame. */
   virtual Aabb addGeometry(const SolidShape& shape) = 0;
-  /** \brief The same for a solid of a robot link (its body and its pose in the link frame),
-   *  for backends that model links otherwise than obstacles; by default addGeometry(). */
-  virtual Aabb addRobotGeometry(const SolidShape& shape, const BodyRef& owner,
-                                const Eigen::Isometry3d& pose) {
+  /** \brief The same for a solid of a robot link (owner: its body), for backends that model
+   *  links otherwise than obstacles; by default addGeometry(). */
+  virtual Aabb addRobotGeometry(const SolidShape& shape, const BodyRef& owner) {
     (void)owner;
-    (void)pose;
     return addGeometry(shape);
   }
   /** \brief Exact distance of two stored geometries at their world poses. */
