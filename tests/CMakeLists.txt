@@ -166,6 +166,8 @@ add_test(NAME bad_input.compare_backends.unknown_backend COMMAND ${expect} 2 "--
   $<TARGET_FILE:varplan> compare-backends ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml --backends fcl,ode)
 add_test(NAME bad_input.set_argument COMMAND ${expect} 2 "--set variational.c2=oops: variational.c2: expected a number"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set variational.c2=oops)
+add_test(NAME bad_input.set_hessian COMMAND ${expect} 2 "--set variational.hessian=exact: variational.hessian: must be 'finite_differences' or 'gauss_newton', got 'exact'"
+  $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set variational.hessian=exact)
 add_test(NAME bad_input.set_duplicate_key COMMAND ${expect} 2 "--set variational.weights=.a: 1, a: 2.: the value: .*duplicate key 'a'"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set "variational.weights={a: 1, a: 2}")
 add_test(NAME good_input.crlf_and_byte_order_mark COMMAND ${expect} 0 ".*"

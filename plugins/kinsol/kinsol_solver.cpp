@@ -31,7 +31,7 @@ std::string flagName(long flag) {
 /** Owns one KINSOL instance for one solve; frees everything in reverse order. */
 class KinsolSession {
  public:
-  KinsolSession(int unknowns, int lower, int upper, bool band) {
+  KinsolSession(int unknowns, int lower, int upper, bool band, double step_tolerance) {
     if (SUNContext_Create(nullptr, &context_) != 0)
       throw std::runtime_error("kinsol: SUNContext_Create failed");
     memory_ = KINCreate(context_);
@@ -54,7 +54,9 @@ class KinsolSession {
     check(KINSetNumMaxIters(memory_, 1), "KINSetNumMaxIters");      // one Newton iteration per call
     check(KINSetMaxSetupCalls(memory_, 1), "KINSetMaxSetupCalls");  // a fresh Jacobian every iteration
     check(KINSetFuncNormTol(memory_, 0.0), "KINSetFuncNormTol");    // convergence is judged by the caller
-    check(KINSetScaledStepTol(memory_, 0.0), "KINSetScaledStepTol");
+    // The line search backtracks no further than a step the caller would call converged:
+    // with 0 it halves down to nothing on a kinked distance field (dozens of residuals each).
+    check(KINSetScaledStepTol(memory_, step_tolerance), "KINSetScaledStepTol");
   }
   ~KinsolSession() {
     KINFree(&memory_);
@@ -77,7 +79,8 @@ class KinsolSession {
     const int flag = KINSol(memory_, u_, KIN_LINESEARCH, uscale_, fscale_);
     ProposedStep out;
     const Eigen::Map<const Eigen::VectorXd> u(N_VGetArrayPointer(u_), n);
-    if (flag == KIN_MAXITER_REACHED || flag == KIN_SUCCESS) {
+    // KIN_STEP_LT_STPTOL: a step, shorter than the tolerance; the caller judges convergence.
+    if (flag == KIN_MAXITER_REACHED || flag == KIN_SUCCESS || (flag == KIN_STEP_LT_STPTOL && u != state.x)) {
       if (u == state.x) {
         out.failure = "KINSOL made no step (" + flagName(flag) + ")";
       } else {
@@ -105,7 +108,9 @@ class KinsolSession {
     auto& session = *static_cast<KinsolSession*>(self);
     const RelaxationState& state = *session.state_;
     const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(u), state.x.size());
-    const Eigen::VectorXd r = fdeResidual(state.problem, state.layout.unpack(x, state.fixed));
+    // KINSOL starts by evaluating the iterate the relaxation loop has just evaluated.
+    const Eigen::VectorXd r =
+        x == state.x ? state.residual : fdeResidual(state.problem, state.layout.unpack(x, state.fixed));
     std::memcpy(N_VGetArrayPointer(f), r.data(), sizeof(double) * static_cast<std::size_t>(r.size()));
     return r.allFinite() ? 0 : 1;
   }
@@ -154,7 +159,8 @@ class KinsolSolver final : public BvpSolver {
                            " MiB for " + std::to_string(layout.unknowns()) +
                            " unknowns (the limit is 1024 MiB): use band, or fewer variational.mesh_points");
     }
-    KinsolSession session(layout.unknowns(), layout.lowerBandwidth(), layout.upperBandwidth(), band);
+    KinsolSession session(layout.unknowns(), layout.lowerBandwidth(), layout.upperBandwidth(), band,
+                          options.tolerance);
     return relax(problem, initial, options,
                  [&session](const RelaxationState& state) { return session.step(state); });
   }

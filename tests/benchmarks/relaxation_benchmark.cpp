@@ -3,7 +3,9 @@
 // (total reach 60) swings a quarter turn along a wavy seed that the relaxation
 // straightens; the one obstacle is far away, so every iteration does the same work
 // (distances and gradients at every midpoint, the Jacobian, the factorisation and the
-// certified admissibility check) and the times compare across sizes.
+// certified admissibility check) and the times compare across sizes. The "felt" variants
+// reach the obstacle with the potential, so the Jacobian pays for its second derivative:
+// 2N more distance queries per midpoint (finite_differences) or none (gauss_newton).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -48,7 +50,16 @@ PluginRegistry& registry() {
   return instance;
 }
 
-void relaxation(benchmark::State& state, const std::string& solver_name, int iterations) {
+/** How far the potential reaches: with the paper's d0 the far obstacle exerts no force (the
+ *  potential's Hessian is skipped); with d0 = 200 every midpoint feels it, so the Jacobian
+ *  takes the potential's second derivative in the selected form. */
+struct Potential {
+  double d0 = 0.1;
+  HessianKind hessian = HessianKind::FiniteDifferences;
+};
+
+void relaxation(benchmark::State& state, const std::string& solver_name, int iterations,
+                Potential potential = {}) {
   const int dof = static_cast<int>(state.range(0));
   const int points = static_cast<int>(state.range(1));
   const SwingScene scene(dof, points);
@@ -56,6 +67,9 @@ void relaxation(benchmark::State& state, const std::string& solver_name, int ite
   const ParameterSet parameters(registry().info(PluginKind::BvpSolver, solver_name, "bench").parameters);
   VariationalSettings settings;
   settings.weights = Eigen::VectorXd::Ones(dof);
+  settings.d0 = potential.d0;
+  settings.hessian = potential.hessian;
+  if (potential.d0 > 1.0) settings.c1 = 1.0;  // a gentle force: the relaxation still straightens
   BvpOptions options;
   options.max_iterations = iterations;
   int done = 0;
@@ -74,6 +88,12 @@ void BM_OneIterationKinsol(benchmark::State& state) {
 }
 void BM_OneIterationNewton(benchmark::State& state) {
   relaxation(state, "newton", 1);
+}
+void BM_OneIterationFeltFiniteDifferences(benchmark::State& state) {
+  relaxation(state, "kinsol", 1, {200.0, HessianKind::FiniteDifferences});
+}
+void BM_OneIterationFeltGaussNewton(benchmark::State& state) {
+  relaxation(state, "kinsol", 1, {200.0, HessianKind::GaussNewton});
 }
 void BM_FullOptimizationKinsol(benchmark::State& state) {
   relaxation(state, "kinsol", 100);
@@ -95,6 +115,10 @@ BENCHMARK(BM_OneIterationKinsol)->Apply(versusDof)->Name("OneIteration/kinsol/do
 BENCHMARK(BM_OneIterationNewton)->Apply(versusDof)->Name("OneIteration/newton/dof");
 BENCHMARK(BM_OneIterationKinsol)->Apply(versusMesh)->Name("OneIteration/kinsol/mesh");
 BENCHMARK(BM_OneIterationNewton)->Apply(versusMesh)->Name("OneIteration/newton/mesh");
+BENCHMARK(BM_OneIterationFeltFiniteDifferences)
+    ->Apply(versusDof)
+    ->Name("OneIteration/felt/finite_differences/dof");
+BENCHMARK(BM_OneIterationFeltGaussNewton)->Apply(versusDof)->Name("OneIteration/felt/gauss_newton/dof");
 BENCHMARK(BM_FullOptimizationKinsol)->Apply(versusDof)->Name("FullOptimization/kinsol/dof");
 BENCHMARK(BM_FullOptimizationNewton)->Apply(versusDof)->Name("FullOptimization/newton/dof");
 BENCHMARK(BM_FullOptimizationKinsol)->Apply(versusMesh)->Name("FullOptimization/kinsol/mesh");

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "planar_polygon_backend.h"
 #include "support/installed_plugins.h"
@@ -87,43 +88,51 @@ TEST(PluginFaults, ABackendReturningNanIsAnErrorNamingIt) {
 class FailingMidwayBackend final : public CollisionBackend {
  public:
   FailingMidwayBackend(const RobotModel& robot, const World& world, const CollisionOptions& options,
-                       long fail_at)
-      : CollisionBackend(robot, world, options), exact_(robot, world, options), fail_at_(fail_at) {}
+                       long fail_at, std::shared_ptr<std::atomic<long>> calls)
+      : CollisionBackend(robot, world, options),
+        exact_(robot, world, options),
+        fail_at_(fail_at),
+        calls_(std::move(calls)) {}
   std::string name() const override { return "fails_midway"; }
 
  protected:
   DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const override {
-    if (++calls_ == fail_at_) throw std::runtime_error("lost its BVH");
+    if (++*calls_ == fail_at_) throw std::runtime_error("lost its BVH");
     return exact_.distanceAt(link_poses);
   }
 
  private:
   planar_polygon::PlanarPolygonBackend exact_;
   long fail_at_;
-  mutable std::atomic<long> calls_{0};
+  std::shared_ptr<std::atomic<long>> calls_;
 };
 
-/** The installed plugins plus fails_midway, which throws at its fail_at-th query. */
-PluginRegistry registryFailingAt(long fail_at) {
+/** The installed plugins plus fails_midway, which throws at its fail_at-th query and counts
+ *  every query of every instance in `calls`. */
+PluginRegistry registryFailingAt(
+    long fail_at, std::shared_ptr<std::atomic<long>> calls = std::make_shared<std::atomic<long>>(0)) {
   PluginRegistry registry;
   registry.loadFrom(PluginRegistry::defaultSearchPath());
   registry.addCollisionBackend(
       "fails_midway", "throws at its n-th query", {},
-      [fail_at](const RobotModel& robot, const World& world, const CollisionOptions& options) {
-        return std::make_unique<FailingMidwayBackend>(robot, world, options, fail_at);
+      [fail_at, calls](const RobotModel& robot, const World& world, const CollisionOptions& options) {
+        return std::make_unique<FailingMidwayBackend>(robot, world, options, fail_at, calls);
       });
   return registry;
 }
 
 TEST(PluginFaults, ABackendThrowingMidPlanEndsAsAnErrorNamingIt) {
-  // The default pipeline needs about 10^4 queries on this six-link problem: faults spread over
-  // them (the end checks, the seed planner, the shortener, the relaxation, the certification)
-  // are each an error, never a success.
+  // Faults spread over the queries the default pipeline makes on this six-link problem (the
+  // end checks, the seed planner, the shortener, the relaxation, the certification) are each
+  // an error, never a success.
   const Problem problem = loadProblem(VARPLAN_PROBLEMS_DIR "/planar/six_link_five_obstacles.yaml",
                                       {"plugins.collision=fails_midway"});
-  const PluginRegistry never = registryFailingAt(std::numeric_limits<long>::max());
+  auto calls = std::make_shared<std::atomic<long>>(0);
+  const PluginRegistry never = registryFailingAt(std::numeric_limits<long>::max(), calls);
   ASSERT_EQ(plan(problem, never).status, PlanStatus::Success);
-  for (long fail_at : {1L, 2L, 10L, 100L, 1000L, 3000L, 6000L, 9000L}) {
+  const long total = calls->load();
+  ASSERT_GT(total, 1000);
+  for (long fail_at : {1L, 2L, 10L, 100L, total / 10, total / 3, 2 * total / 3, total - 1}) {
     const PluginRegistry registry = registryFailingAt(fail_at);
     try {
       plan(problem, registry);

@@ -36,16 +36,23 @@ TEST(ProblemLoader, ReadsTheFileAndAppliesDefaults) {
   EXPECT_FALSE(problem.clearance.has_value());
   EXPECT_EQ(problem.pipeline, PipelinePreset::Default);
   EXPECT_EQ(problem.variational.formulation, Formulation::Penalty);
+  EXPECT_EQ(problem.variational.hessian, HessianKind::GaussNewton);
 }
 
 TEST(ProblemLoader, ThePaperPipelineSetsSblAndNoShortenerUnlessKeysSay) {
   const Problem paper = loadProblem(kGood, {"pipeline=paper", "plugins.seed=sbl"});
   EXPECT_EQ(paper.pipeline, PipelinePreset::Paper);
   EXPECT_EQ(paper.plugins.shortener, "none");
+  EXPECT_EQ(paper.variational.hessian, HessianKind::FiniteDifferences);  // the paper's full Newton
+  EXPECT_EQ(loadProblem(kGood, {"pipeline=paper", "variational.hessian=gauss_newton"}).variational.hessian,
+            HessianKind::GaussNewton);
   const Problem mixed = loadProblem(kGood, {"pipeline=paper", "plugins.shortener=shortcut"});
   EXPECT_EQ(mixed.plugins.shortener, "shortcut");  // a single key overrides the preset
   EXPECT_EQ(errorOf(kGood, {"pipeline=fast"}),
             "--set pipeline=fast: pipeline: must be 'default' or 'paper', got 'fast'");
+  EXPECT_EQ(errorOf(kGood, {"variational.hessian=exact"}),
+            "--set variational.hessian=exact: variational.hessian: must be 'finite_differences' or "
+            "'gauss_newton', got 'exact'");
   EXPECT_EQ(errorOf(kGood, {"clearance=-0.1"}),
             "--set clearance=-0.1: clearance: must be a finite length >= 0 (world units)");
 }

@@ -83,6 +83,30 @@ TEST(VariationalResidual, OneJointByHand) {
   EXPECT_NEAR(flipped[2], residual[2], 1e-15);
 }
 
+TEST(VariationalResidual, HessianFormsByHand) {
+  // One joint beside the wall: d = 10.05 - 10 cos q - sin q, d' = 10 sin q - cos q and
+  // d'' = 10 cos q + sin q, so dg/dq = -s W^-1 (P'' d'^2 + P' d'') (paper sign s = +1);
+  // gauss_newton keeps P'' d'^2 alone.
+  OneLinkWall scene;
+  VariationalSettings settings;
+  settings.c1 = 1.0;
+  settings.weights = Eigen::VectorXd::Constant(1, 2.0);
+  const double q = 0.01, d = 10.05 - 10 * std::cos(q) - std::sin(q);
+  const double slope = 10 * std::sin(q) - std::cos(q), curvature = 10 * std::cos(q) + std::sin(q);
+  const PotentialValue p = paperPotential(d, 1.0, 1.0, 0.1);
+  const Eigen::Vector2d z(q, 0.3);
+  const Eigen::Vector3d mesh(0.0, 0.5, 1.0);
+  const VariationalBvp exact(*scene.checker, settings, mesh);
+  EXPECT_NEAR(exact.rhsJacobian(z)(1, 0), -(p.second * slope * slope + p.first * curvature) / 2.0,
+              1e-6 * std::abs(p.first * curvature));
+  settings.hessian = HessianKind::GaussNewton;
+  const VariationalBvp gauss_newton(*scene.checker, settings, mesh);
+  const Eigen::MatrixXd G = gauss_newton.rhsJacobian(z);
+  EXPECT_NEAR(G(1, 0), -p.second * slope * slope / 2.0, 1e-9 * std::abs(p.second * slope * slope));
+  EXPECT_EQ(G(0, 1), 1.0);  // dq/du = Y is untouched
+  EXPECT_EQ(G(1, 1), 0.0);
+}
+
 TEST(VariationalResidual, TwoJointsByHandAwayFromObstacles) {
   // Far from the only obstacle the force vanishes (exp(-(d/d0)^2) underflows), so eq. (16)
   // reduces to Y_k - Y_{k-1} = 0 and eq. (15) couples q and Y; W does not enter.

@@ -22,6 +22,16 @@ std::optional<PotentialKind> parsePotential(const std::string& word) {
   return std::nullopt;
 }
 
+std::string toString(HessianKind hessian) {
+  return hessian == HessianKind::FiniteDifferences ? "finite_differences" : "gauss_newton";
+}
+
+std::optional<HessianKind> parseHessian(const std::string& word) {
+  if (word == "finite_differences") return HessianKind::FiniteDifferences;
+  if (word == "gauss_newton") return HessianKind::GaussNewton;
+  return std::nullopt;
+}
+
 std::string toString(PipelinePreset pipeline) {
   return pipeline == PipelinePreset::Paper ? "paper" : "default";
 }

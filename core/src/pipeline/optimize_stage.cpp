@@ -23,6 +23,7 @@ VariationalSettings variationalSettings(const Problem& problem, const RobotModel
   settings.d0 = constants.d0;
   settings.weights = jointWeights(problem, robot);
   settings.formulation = v.formulation;
+  settings.hessian = v.hessian;
   settings.mesh_points = meshPointsFor(problem, robot, path);
   settings.clearance = effectiveClearance(problem, robot);
   result.parameters["variational.mesh_points"] = static_cast<std::int64_t>(settings.mesh_points);

@@ -64,6 +64,7 @@ void recordCommonParameters(const Problem& problem, const RobotModel& robot, con
   p["seed_planner.time_limit"] = problem.time_limit;
   p["variational.formulation"] = toString(v.formulation);
   p["variational.potential"] = toString(v.potential);
+  p["variational.hessian"] = toString(v.hessian);
   p["variational.c1"] = constants.c1;
   p["variational.c2"] = constants.c2;
   p["variational.d0"] = constants.d0;

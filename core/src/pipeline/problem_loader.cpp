@@ -56,6 +56,7 @@ void readPipeline(const detail::Fields& doc, Problem& problem) {
   if (problem.pipeline == PipelinePreset::Paper) {
     problem.plugins.seed = "sbl";  // the paper's pipeline: SBL seed, no shortener, its constants
     problem.plugins.shortener = "none";
+    problem.variational.hessian = HessianKind::FiniteDifferences;  // the paper's full Newton Jacobian
   }
   if (doc.has("clearance")) {
     problem.clearance = doc.number("clearance");
@@ -116,7 +117,7 @@ void readVariational(const detail::Fields& doc, VariationalOptions& options) {
   if (!doc.has("variational")) return;
   const detail::Fields v = doc.map("variational");
   v.allowOnly({"c1", "c2", "d0", "max_iterations", "tolerance", "weights", "mesh_points", "formulation",
-               "potential"});
+               "potential", "hessian"});
   auto positive = [&v](const char* key, double fallback) {
     const double value = v.number(key, fallback);
     if (!(value > 0.0)) v.fail(key, "must be positive");
@@ -149,6 +150,12 @@ void readVariational(const detail::Fields& doc, VariationalOptions& options) {
     options.potential = *parsed;
   } else {
     v.fail("potential", "must be 'paper' or 'smooth', got '" + potential + "'");
+  }
+  const std::string hessian = v.string("hessian", toString(options.hessian));
+  if (auto parsed = parseHessian(hessian)) {
+    options.hessian = *parsed;
+  } else {
+    v.fail("hessian", "must be 'finite_differences' or 'gauss_newton', got '" + hessian + "'");
   }
 }
 

@@ -138,7 +138,7 @@ Eigen::MatrixXd VariationalBvp::rhsJacobian(const Eigen::VectorXd& z) const {
   const PotentialValue p = potential(d.distance);
   if (std::abs(p.first) < kNegligibleForce && std::abs(p.second) < kNegligibleForce) return G;
   Eigen::MatrixXd hessian = p.second * d.gradient * d.gradient.transpose();
-  if (p.first != 0.0) {
+  if (p.first != 0.0 && settings_.hessian == HessianKind::FiniteDifferences) {
     Eigen::MatrixXd distance_hessian(dof_, dof_);
     for (int j = 0; j < dof_; ++j) {
       Configuration plus = q, minus = q;
@@ -245,6 +245,9 @@ GuessOutcome optimizeFromGuess(const PathChecker& checker, const Path& guess, Va
   settings.potential = PotentialKind::Smooth;
   settings.smooth_margin = std::max(settings.d0, largest_step);
   settings.free_iterates = false;
+  // Out of a collision the way is found by the distance's curvature, P' hess d: with the
+  // Gauss-Newton form alone the six-link straight guess still collided after 8 rounds.
+  settings.hessian = HessianKind::FiniteDifferences;
   const double first_weight = firstPenaltyWeight(checker, mesh_path);
 
   GuessOutcome outcome;

@@ -55,6 +55,9 @@ struct VariationalOptions {
    *  than paper on the bundled cases (docs/variational.md). */
   Formulation formulation = Formulation::Penalty;
   PotentialKind potential = PotentialKind::Paper;
+  /** gauss_newton in the default pipeline (measured faster and shorter, docs/variational.md);
+   *  finite_differences, the full Jacobian, in the paper pipeline. */
+  HessianKind hessian = HessianKind::GaussNewton;
 };
 
 struct MultiStartOptions {

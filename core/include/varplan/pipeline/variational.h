@@ -40,6 +40,7 @@ struct VariationalSettings {
   double smooth_margin = 0.1;  ///< m of smoothPenalty
   Eigen::VectorXd weights;     ///< diagonal of W (size dof)
   Formulation formulation = Formulation::Paper;
+  HessianKind hessian = HessianKind::FiniteDifferences;
   int mesh_points = 0;  ///< 0: the seed's points
   /** World units: optimizePath() first pushes the points within it outward (0: no push-out). */
   double clearance = 0.0;
