@@ -170,6 +170,18 @@ PairDistance BulletBackend::pairDistance(int geometry_a, const Eigen::Isometry3d
   }
   // Bullet: normal on B pointing to A, point on B's inflated solid; A's lies `distance` along it.
   const Eigen::Vector3d normal = toEigen(collector.m_normalOnBInWorld);
+  if (collector.m_distance > 0.0) {
+    // Apart after all: GJK's early stop gave a direction along which the cores' gap is not
+    // positive. The pair detector's normal may separate them; its gap is a lower bound too.
+    const double gap = separationAlong(*a.shape, ta, *b.shape, tb, normal) - a.core_offset - b.core_offset;
+    if (gap > 0.0) {
+      out.distance = gap;
+      out.normal = normal;
+      out.point_a = support(*a.shape, ta, -normal) - a.core_offset * normal;
+      out.point_b = support(*b.shape, tb, normal) + b.core_offset * normal;
+      return out;
+    }
+  }
   const Eigen::Vector3d on_b = toEigen(collector.m_pointInWorld);
   const Eigen::Vector3d on_a = on_b + collector.m_distance * normal;
   out.distance = std::min(collector.m_distance + a.outset + b.outset - a.overstate - b.overstate, 0.0);

@@ -204,5 +204,23 @@ TEST(SpatialDistanceProperty, BulletsHullsNeverAboveFclsMeshesOnThePanda) {
   EXPECT_GT(colliding, 1000);
 }
 
+/** A configuration on a path of MotionBenchMaker's table_pick 0003 where bullet's GJK stopped
+ *  early with a direction along which the hand's hull and the box did not separate: the query
+ *  read 0 (a false contact) between neighbours at 6.8 and 7.3 mm, and the bench's audit
+ *  refused the path. The pair detector's normal separates them. */
+TEST(SpatialDistanceProperty, BulletSeparatesTheHandWhereGjkStoppedEarly) {
+  const MbmScene scene = loadMbmScene(installedPlugins(), "panda", "table_pick_panda", "0003");
+  const auto fcl = installedPlugins().createCollisionBackend("fcl", *scene.robot, scene.world, {});
+  const auto bullet = installedPlugins().createCollisionBackend("bullet", *scene.robot, scene.world, {});
+  Eigen::VectorXd q(7);
+  q << -0.18724201639034438, 1.1013517368006285, -1.5721741002275729, -0.3426965000828859,
+      -1.8414756418921385, 3.0984986296536476, 1.4175957267459658;
+  const double exact = fcl->distance(q).distance, hulls = bullet->distance(q).distance;
+  EXPECT_NEAR(exact, 0.00704, 1e-4) << fcl->describe(fcl->distance(q));
+  EXPECT_GT(hulls, 0.9 * exact) << bullet->describe(bullet->distance(q));
+  EXPECT_LE(hulls, exact + 1e-6);
+  EXPECT_FALSE(bullet->inCollision(q));
+}
+
 }  // namespace
 }  // namespace varplan::test
