@@ -76,6 +76,19 @@ double separationAlong(const btConvexShape& a, const btTransform& ta, const btCo
   return n.dot(support(a, ta, -n)) - n.dot(support(b, tb, n));
 }
 
+/** The gap along `normal` (from b to a) between true solids that reach `offset_a` and
+ *  `offset_b` beyond the cores: a lower bound of their distance, with the supporting points
+ *  as witnesses. */
+PairDistance gapAlong(const btConvexShape& a, double offset_a, const btTransform& ta, const btConvexShape& b,
+                      double offset_b, const btTransform& tb, const Eigen::Vector3d& normal) {
+  PairDistance out;
+  out.distance = separationAlong(a, ta, b, tb, normal) - offset_a - offset_b;
+  out.normal = normal;
+  out.point_a = support(a, ta, -normal) - offset_a * normal;
+  out.point_b = support(b, tb, normal) + offset_b * normal;
+  return out;
+}
+
 }  // namespace
 
 BulletBackend::BulletBackend(const RobotModel& robot, const World& world, const CollisionOptions& options)
@@ -173,14 +186,8 @@ PairDistance BulletBackend::pairDistance(int geometry_a, const Eigen::Isometry3d
   if (collector.m_distance > 0.0) {
     // Apart after all: GJK's early stop gave a direction along which the cores' gap is not
     // positive. The pair detector's normal may separate them; its gap is a lower bound too.
-    const double gap = separationAlong(*a.shape, ta, *b.shape, tb, normal) - a.core_offset - b.core_offset;
-    if (gap > 0.0) {
-      out.distance = gap;
-      out.normal = normal;
-      out.point_a = support(*a.shape, ta, -normal) - a.core_offset * normal;
-      out.point_b = support(*b.shape, tb, normal) + b.core_offset * normal;
-      return out;
-    }
+    const PairDistance apart = gapAlong(*a.shape, a.core_offset, ta, *b.shape, b.core_offset, tb, normal);
+    if (apart.distance > 0.0) return apart;
   }
   const Eigen::Vector3d on_b = toEigen(collector.m_pointInWorld);
   const Eigen::Vector3d on_a = on_b + collector.m_distance * normal;
