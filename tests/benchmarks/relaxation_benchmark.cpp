@@ -50,11 +50,13 @@ PluginRegistry& registry() {
   return instance;
 }
 
-/** How far the potential reaches: with the paper's d0 the far obstacle exerts no force (the
- *  potential's Hessian is skipped); with d0 = 200 every midpoint feels it, so the Jacobian
- *  takes the potential's second derivative in the selected form. */
+/** How far the potential reaches: with the paper's constants the far obstacle exerts no force
+ *  (the potential's Hessian is skipped); with d0 = 200 and a gentle c1 = 1 every midpoint feels
+ *  it and the relaxation still straightens, so the Jacobian takes the potential's second
+ *  derivative in the selected form. */
 struct Potential {
   double d0 = 0.1;
+  double c1 = 1.0e30;
   HessianKind hessian = HessianKind::FiniteDifferences;
 };
 
@@ -68,8 +70,8 @@ void relaxation(benchmark::State& state, const std::string& solver_name, int ite
   VariationalSettings settings;
   settings.weights = Eigen::VectorXd::Ones(dof);
   settings.d0 = potential.d0;
+  settings.c1 = potential.c1;
   settings.hessian = potential.hessian;
-  if (potential.d0 > 1.0) settings.c1 = 1.0;  // a gentle force: the relaxation still straightens
   BvpOptions options;
   options.max_iterations = iterations;
   int done = 0;
@@ -90,10 +92,10 @@ void BM_OneIterationNewton(benchmark::State& state) {
   relaxation(state, "newton", 1);
 }
 void BM_OneIterationFeltFiniteDifferences(benchmark::State& state) {
-  relaxation(state, "kinsol", 1, {200.0, HessianKind::FiniteDifferences});
+  relaxation(state, "kinsol", 1, {200.0, 1.0, HessianKind::FiniteDifferences});
 }
 void BM_OneIterationFeltGaussNewton(benchmark::State& state) {
-  relaxation(state, "kinsol", 1, {200.0, HessianKind::GaussNewton});
+  relaxation(state, "kinsol", 1, {200.0, 1.0, HessianKind::GaussNewton});
 }
 void BM_FullOptimizationKinsol(benchmark::State& state) {
   relaxation(state, "kinsol", 100);
