@@ -9,16 +9,23 @@ add_library(varplan_core SHARED
   src/kit/spatial/closest_pair_search.cpp
   src/kit/spatial/part_backend.cpp
   src/kit/spatial/planar_extrusion.cpp
+  src/kit/trajectory/blended_path.cpp
+  src/kit/trajectory/time_parametrization.cpp
+  src/kit/trajectory/trajectory_sampling.cpp
   src/pipeline/method.cpp
   src/pipeline/multi_start.cpp
   src/pipeline/derived_settings.cpp
+  src/pipeline/inverse_kinematics.cpp
+  src/pipeline/motion_sections.cpp
   src/pipeline/optimize_stage.cpp
   src/pipeline/pipeline_internal.cpp
+  src/pipeline/pose_goal_stage.cpp
   src/pipeline/plan_status.cpp
   src/pipeline/planner.cpp
   src/pipeline/plugin_parameters.cpp
   src/pipeline/problem_loader.cpp
   src/pipeline/scene.cpp
+  src/pipeline/trajectory_stage.cpp
   src/pipeline/units.cpp
   src/pipeline/variational.cpp
   src/pipeline/world_loader.cpp

@@ -69,6 +69,8 @@ add_executable(varplan_tests ${thread_test_sources}
   core/plugin_faults_test.cpp
   core/input_file_test.cpp
   core/problem_loader_test.cpp
+  core/time_parametrization_test.cpp
+  core/inverse_kinematics_test.cpp
   plugins/convex_distance_test.cpp
   plugins/distance_property_test.cpp
   plugins/planar_chain_test.cpp
@@ -146,6 +148,13 @@ set(bad_input_cases
   "broken_world_mesh|${bad}/spatial/broken_world_mesh.yaml|not_a_mesh.stl: cannot read the mesh"
   "too_many_links|${bad}/too_many_links.yaml|too_many_links_robot.yaml:3:17: planar_chain.link_lengths: has 300 links. at most 256 are supported"
   "urdf_too_many_links|${bad}/spatial/urdf_too_many_links.yaml|too_many_links.urdf:3: the robot has 1100 links. at most 1024 are supported"
+  "goal_and_goal_pose|${bad}/goal_and_goal_pose.yaml|goal_and_goal_pose.yaml:8:3: goal_pose: give either `goal` or `goal_pose`, not both"
+  "goal_pose_unknown_link|${bad}/spatial/goal_pose_unknown_link.yaml|goal_pose_unknown_link.yaml:7:9: goal_pose.link: the robot has no link named 'gripper'"
+  "goal_pose_not_unit|${bad}/spatial/goal_pose_not_unit.yaml|goal_pose_not_unit.yaml:9:16: goal_pose.orientation: must be a unit quaternion .x, y, z, w.. its norm is 2"
+  "goal_pose_two_orientations|${bad}/spatial/goal_pose_two_orientations.yaml|goal_pose_two_orientations.yaml:10:8: goal_pose.rpy: give the orientation as either `orientation` or `rpy`"
+  "trajectory_wrong_count|${bad}/trajectory_wrong_count.yaml|trajectory_wrong_count.yaml:7:17: trajectory.max_velocity has 3 values but the robot has 2 joints"
+  "trajectory_unknown_key|${bad}/trajectory_unknown_key.yaml|trajectory_unknown_key.yaml:7:3: unknown key 'trajectory.max_vel'"
+  "trajectory_negative_acceleration|${bad}/trajectory_negative_acceleration.yaml|trajectory_negative_acceleration.yaml:7:21: trajectory.max_acceleration: every value must be a positive finite number"
   "spheres_negative_overestimate|${bad}/spatial/spheres_negative_overestimate.yaml|spheres_negative_overestimate.yaml:11:23: collision_backend.spheres.max_overestimate: must be >= 0, got -0.01"
   "spheres_absurd_overestimate|${bad}/spatial/spheres_absurd_overestimate.yaml|spheres_absurd_overestimate.yaml:11:23: link 'base': covering it takes .+ voxels of edge")
 foreach(case IN LISTS bad_input_cases)

@@ -12,6 +12,7 @@ add_library(varplan_cli STATIC
   varplan/cli_support.cpp
   varplan/commands.cpp
   varplan/compare_command.cpp
+  varplan/goal_pose_command.cpp
   varplan/import_command.cpp
   varplan/moveit_import.cpp
   varplan/path_audit.cpp

@@ -294,6 +294,8 @@ void addJoints(const std::vector<::urdf::JointConstSharedPtr>& chosen,
     j.limit = {-inf, inf};
     if (joint->type != ::urdf::Joint::CONTINUOUS && joint->limits)
       j.limit = {joint->limits->lower, joint->limits->upper};
+    if (joint->limits && joint->limits->velocity > 0.0 && std::isfinite(joint->limits->velocity))
+      j.limit.velocity = joint->limits->velocity;
     j.child_link = index.at(joint->child_link_name);
     spec.joints.push_back(j);
   }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "varplan/commands.h"
+#include "varplan/pipeline/problem.h"
 
 namespace varplan::cli {
 namespace {
@@ -201,6 +202,64 @@ TEST(CliJson, PluginsListsEachPluginWithItsFile) {
   EXPECT_EQ(run_result.code, 0);
   EXPECT_NE(run_result.out.find("varplan_plugin_planar_polygon.so"), std::string::npos);
   EXPECT_NE(run_result.out.find("straight_line"), std::string::npos);
+}
+
+TEST(CliJson, TrajectoryTimesThePathFromRestToRestWithinTheLimits) {
+  const CliRun run_result = runCli({"plan", kExample, "--quiet", "--trajectory"});
+  ASSERT_EQ(run_result.code, 0) << run_result.err;
+  const auto json = nlohmann::json::parse(run_result.out);
+  const auto& t = json["trajectory"];
+  ASSERT_TRUE(t.is_object());
+  const std::vector<double> times = t["times"];
+  ASSERT_GE(times.size(), 3u);
+  EXPECT_EQ(times.front(), 0.0);
+  EXPECT_EQ(times.back(), t["duration"].get<double>());
+  EXPECT_TRUE(std::is_sorted(times.begin(), times.end(), std::less_equal<>()));
+  EXPECT_EQ(t["positions"].front(), json["path"].front());  // exactly start and the path's end
+  EXPECT_EQ(t["positions"].back(), json["path"].back());
+  EXPECT_EQ(t["positions"].size(), times.size());
+  EXPECT_EQ(t["velocities"].size(), times.size());
+  EXPECT_EQ(t["accelerations"].size(), times.size());
+  // The planar chain gives no velocity limits: 1 rad/s, full speed in 0.5 s, in degrees.
+  const std::vector<double> vmax = json["parameters"]["trajectory.max_velocity"];
+  EXPECT_NEAR(vmax.at(0), 180.0 / std::numbers::pi, 1e-9);
+  for (const auto& velocity : t["velocities"]) {
+    for (std::size_t j = 0; j < vmax.size(); ++j)
+      EXPECT_LE(std::abs(velocity[j].get<double>()), vmax[j] * (1 + 1e-9));
+  }
+  EXPECT_GT(t["min_distance"].get<double>(), 0.0);
+  // A straight path (the open field's) takes the trapezoid's time; corners only gain.
+  EXPECT_LE(t["duration"].get<double>(), t["per_segment_duration"].get<double>() * (1 + 1e-3));
+}
+
+TEST(CliJson, AnUnreachablePoseIsNoGoalExitOne) {
+  const CliRun run_result =
+      runCli({"plan", VARPLAN_SOURCE_DIR "/tests/data/good/seven_dof_pose.yaml", "--quiet", "--set",
+              "goal_pose.position=[3, 3, 3]", "--set", "goal_pose.attempts=3"});
+  EXPECT_EQ(run_result.code, 1) << run_result.err;
+  const auto json = nlohmann::json::parse(run_result.out);
+  EXPECT_EQ(json["status"], "no_goal");
+  EXPECT_EQ(json["goal_pose"]["attempts"], 3);
+  EXPECT_FALSE(json.contains("goal"));
+}
+
+TEST(CliJson, GoalPoseWritesAPoseProblemOfTheGoalsPose) {
+  const std::string out = ::testing::TempDir() + "/shelf_pose.yaml";
+  const std::string source = VARPLAN_PROBLEMS_DIR "/spatial/seven_dof_shelf.yaml";
+  const CliRun run_result = runCli({"goal-pose", source, "--link", "hand", "-o", out});
+  ASSERT_EQ(run_result.code, 0) << run_result.err;
+  const Problem pose = loadProblem(out);  // its file names rewritten relative to the new folder
+  ASSERT_TRUE(pose.goal_pose.has_value());
+  EXPECT_TRUE(pose.goal.empty());
+  EXPECT_EQ(pose.start, loadProblem(source).start);
+  // Hand-computed: at the goal (0, 55, 0, 70, 0, -35, 0) deg the hand points along +x at
+  // z = 0.44 m (the tests' pose problem), 90 degrees about y.
+  EXPECT_NEAR(pose.goal_pose->position.z(), 0.44, 1e-9);
+  EXPECT_NEAR(pose.goal_pose->position.y(), 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(pose.goal_pose->orientation.y()), std::sqrt(0.5), 1e-9);
+  const CliRun unknown = runCli({"goal-pose", source, "--link", "gripper"});
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("no link named 'gripper'"), std::string::npos) << unknown.err;
 }
 
 }  // namespace

@@ -29,6 +29,7 @@ struct BenchRun {
   std::vector<std::string> sets;  ///< every --set of the run: bench's, the pipeline's, the seed's
   int seed = 1;
   double timeout_s = 600.0;  ///< wall seconds before the child is killed and the row says "timeout"
+  bool trajectory = false;   ///< `plan --trajectory`: rows get motion_time_s
 };
 
 /** The backend that audits every path of one problem, whoever produced it. */

@@ -33,6 +33,7 @@ struct BenchArguments {
   std::string summary;
   bool list = false;
   bool quiet = false;
+  bool trajectory = false;  ///< every run times its path (rows: motion_time_s)
 };
 
 int listPipelines(std::ostream& out) {
@@ -80,7 +81,7 @@ int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
       names.push_back(fs::path(file).stem().string());
       for (const Pipeline& pipeline : pipelines) {
         for (int seed = 1; seed <= args.seeds; ++seed) {
-          BenchRun run{file, names.back(), pipeline, shared, seed, args.run_timeout};
+          BenchRun run{file, names.back(), pipeline, shared, seed, args.run_timeout, args.trajectory};
           run.sets.insert(run.sets.end(), pipeline.second.begin(), pipeline.second.end());
           run.sets.push_back("seed_planner.rng_seed=" + std::to_string(seed));
           rows.push_back(runInChild(run, self, scratch, auditor));
@@ -127,6 +128,9 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--summary", args->summary, "also write the Markdown summary here");
   cmd->add_flag("--list", args->list, "list the built-in pipelines");
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
+  cmd->add_flag(
+      "--trajectory", args->trajectory,
+      "every run also times its path (plan --trajectory): rows get motion_time_s, the summary a column");
   return {cmd, [args](std::ostream& out, std::ostream& err) { return runBench(*args, out, err); }};
 }
 

@@ -133,6 +133,8 @@ void addStages(const nlohmann::json& result, nlohmann::json& row) {
       {"multi_start_topologies", "multi_start", "topologies"},
       {"multi_start_wall_s", "multi_start", "wall_s"},
       {"multi_start_threads", "multi_start", "threads"},
+      {"motion_time_s", "trajectory", "duration"},
+      {"per_segment_motion_s", "trajectory", "per_segment_duration"},
   };
   for (const auto& [key, section, name] : kFields) {
     row[key] = field(*section ? field(result, section) : result, name);
@@ -152,6 +154,7 @@ nlohmann::json runInChild(const BenchRun& run, const fs::path& self, const fs::p
   fs::remove(json);
   std::vector<std::string> argv{self.string(), "plan", run.file, "--quiet", "--json", json.string()};
   for (const std::string& s : run.sets) argv.insert(argv.end(), {"--set", s});
+  if (run.trajectory) argv.push_back("--trajectory");
   const auto start = std::chrono::steady_clock::now();
   const Spawned child = spawn(argv, run.timeout_s);
   const double wall = secondsSince(start);

@@ -30,7 +30,7 @@ double number(const nlohmann::json& row, const char* key) {
 
 struct Cell {
   int runs = 0, successes = 0;
-  std::vector<double> length, clearance, seed_s, optimizer_s, wall_s;
+  std::vector<double> length, clearance, seed_s, optimizer_s, wall_s, motion_s;
 };
 
 }  // namespace
@@ -48,17 +48,20 @@ std::string benchSummary(const std::vector<nlohmann::json>& rows, const std::vec
     cell.clearance.push_back(number(row, "least_distance"));
     cell.seed_s.push_back(number(row, "seed_s"));
     cell.optimizer_s.push_back(number(row, "optimizer_s"));
+    if (row.contains("motion_time_s") && row["motion_time_s"].is_number())
+      cell.motion_s.push_back(number(row, "motion_time_s"));
   }
   std::ostringstream summary;
   summary
       << "| problem | pipeline | success | length, median [IQR] | least distance, median [IQR] | seed s | "
-         "optimiser s | wall s |\n|---|---|---|---|---|---|---|---|\n";
+         "optimiser s | wall s | motion s (--trajectory) |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : problems) {
     for (const Pipeline& pipeline : pipelines) {
       const Cell& c = cells[{name, pipeline.first}];
       summary << "| " << name << " | " << pipeline.first << " | " << c.successes << "/" << c.runs << " | "
               << spread(c.length, 2) << " | " << spread(c.clearance, 4) << " | " << spread(c.seed_s, 2)
-              << " | " << spread(c.optimizer_s, 2) << " | " << spread(c.wall_s, 2) << " |\n";
+              << " | " << spread(c.optimizer_s, 2) << " | " << spread(c.wall_s, 2) << " | "
+              << spread(c.motion_s, 2) << " |\n";
     }
   }
   return summary.str();

@@ -48,12 +48,16 @@ int runCheck(const CheckArguments& args, std::ostream& out, std::ostream& err) {
     const ResolvedPlugins resolved = resolvePlugins(problem, registry);
     for (const std::string& warning : resolved.warnings) err << "varplan: warning: " << warning << '\n';
     const Scene scene = buildScene(problem, registry);
-    const CheckReport report = checkEndpoints(problem, scene);
+    const CheckReport report = checkEndpoints(problem, scene);  // a goal_pose: the start twice
     out << args.problem << ": " << scene.robot->dof() << " joints, " << problem.world.obstacles.size()
         << " obstacles, plugins " << scene.robot_plugin << '/' << scene.collision_plugin << '/'
         << problem.plugins.seed << '/' << problem.plugins.solver << '\n';
     printEndpoint(report.start, *scene.backend, out);
-    printEndpoint(report.goal, *scene.backend, out);
+    if (problem.goal_pose) {
+      out << "goal: the pose of link " << problem.goal_pose->link << " (inverse kinematics when planning)\n";
+    } else {
+      printEndpoint(report.goal, *scene.backend, out);
+    }
     if (!report.ok()) {
       err << "varplan: error: " << problem.where(report.failedKey()) << ": "
           << report.problemDescription(*scene.backend) << '\n';

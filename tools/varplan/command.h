@@ -21,5 +21,6 @@ Command addPluginsCommand(CLI::App& app);
 Command addImportMoveItCommand(CLI::App& app);
 Command addCompareBackendsCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addGoalPoseCommand(CLI::App& app);
 
 }  // namespace varplan::cli

@@ -9,7 +9,8 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   app.require_subcommand(1);
   const std::vector<Command> commands{
       addPlanCommand(app),         addCheckCommand(app),           addPluginsCommand(app),
-      addImportMoveItCommand(app), addCompareBackendsCommand(app), addBenchCommand(app)};
+      addImportMoveItCommand(app), addCompareBackendsCommand(app), addBenchCommand(app),
+      addGoalPoseCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

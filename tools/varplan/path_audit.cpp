@@ -7,10 +7,29 @@
 #include <limits>
 
 #include "varplan/kit/loading/input_file.h"
+#include "varplan/pipeline/inverse_kinematics.h"
 #include "varplan/plugin/errors.h"
 #include "varplan/plugin/path_utils.h"
 
 namespace varplan::cli {
+namespace {
+
+/** The goal's values bit for bit, or (goal_pose) a configuration whose link is within the pose's
+ *  tolerances. */
+bool endsAtGoal(const Problem& problem, const Scene& scene, const Configuration& raw,
+                const Configuration& q) {
+  if (!problem.goal_pose) {
+    return raw.size() == Eigen::Index(problem.goal.size()) &&
+           std::equal(problem.goal.begin(), problem.goal.end(), raw.data());
+  }
+  const int link = findLink(*scene.robot, problem.goal_pose->link);
+  if (link < 0) return false;
+  const PoseError error = poseError(*scene.robot, q, link, *problem.goal_pose);
+  return error.position <= problem.goal_pose->position_tolerance &&
+         error.orientation <= problem.goal_pose->orientation_tolerance;
+}
+
+}  // namespace
 
 PathAudit auditPath(const Problem& problem, const Scene& scene, const Path& raw) {
   PathAudit audit;
@@ -23,12 +42,12 @@ PathAudit auditPath(const Problem& problem, const Scene& scene, const Path& raw)
   auto same = [](const Configuration& q, const std::vector<double>& values) {
     return q.size() == Eigen::Index(values.size()) && std::equal(values.begin(), values.end(), q.data());
   };
-  audit.exact_ends = same(raw.front(), problem.start) && same(raw.back(), problem.goal);
   Path path;
   for (const Configuration& q : raw) {
     path.push_back(
         toInternal(problem, *scene.robot, std::vector<double>(q.data(), q.data() + q.size()), "path"));
   }
+  audit.exact_ends = same(raw.front(), problem.start) && endsAtGoal(problem, scene, raw.back(), path.back());
   audit.certified = scene.checker->pathDistance(path).lower_bound;
   audit.sampled = std::numeric_limits<double>::infinity();
   for (const Configuration& q : densifyPath(path, kAuditStep)) {

@@ -21,8 +21,9 @@ struct PlanArguments {
   std::vector<std::string> sets;
   double max_step = 0.0;
   bool quiet = false;
-  bool history = false;  ///< add optimized.history: the path after accepted iterations
-  bool profile = false;  ///< add the clearance at every point of path and seed_path
+  bool history = false;     ///< add optimized.history: the path after accepted iterations
+  bool profile = false;     ///< add the clearance at every point of path and seed_path
+  bool trajectory = false;  ///< add trajectory: the path timed under the joints' limits
 };
 
 constexpr std::size_t kMaxHistoryPaths = 25;  // enough to draw the stepwise change
@@ -114,6 +115,7 @@ int planAndReport(const PlanArguments& args, std::ostream& out, std::ostream& er
   const PluginRegistry registry = loadRegistry();
   const Problem problem = loadProblem(args.problem, args.sets);
   PlanOptions options;
+  options.trajectory = args.trajectory;
   if (!args.quiet)
     options.progress = [&err](const std::string& message) { err << "varplan: " << message << '\n'; };
   std::vector<Path> history;
@@ -169,6 +171,9 @@ Command addPlanCommand(CLI::App& app) {
   cmd->add_flag("--quiet", args->quiet, "no progress messages on stderr");
   cmd->add_flag("--history", args->history,
                 "add optimized.history: the path after accepted relaxation iterations (at most 25)");
+  cmd->add_flag(
+      "--trajectory", args->trajectory,
+      "add trajectory: the path timed under the velocity and acceleration limits (section trajectory)");
   cmd->add_flag("--profile", args->profile,
                 "add path_clearance and seed_path_clearance: the distance at every path point");
   return {cmd, [args](std::ostream& out, std::ostream& err) { return runPlan(*args, out, err); }};

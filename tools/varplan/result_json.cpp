@@ -45,6 +45,55 @@ nlohmann::json clearanceJson(const PlanResult& result) {
           {"below", below}};
 }
 
+nlohmann::json goalPoseJson(const GoalPoseReport& report) {
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const GoalPoseReport::Candidate& c : report.candidates) {
+    nlohmann::json row{{"goal", c.goal},
+                       {"position_error", c.position_error},
+                       {"orientation_error", c.orientation_error},
+                       {"status", c.status},
+                       {"time_s", c.time_s}};
+    if (c.status == "success") row["path_length"] = c.path_length;
+    candidates.push_back(row);
+  }
+  return {{"candidates", candidates},
+          {"chosen", report.chosen},
+          {"attempts", report.attempts},
+          {"reached", report.reached},
+          {"colliding", report.colliding},
+          {"cut_short", report.cut_short},
+          {"search_time_s", report.search_time_s}};
+}
+
+nlohmann::json trajectoryJson(const TrajectoryReport& t) {
+  nlohmann::json out;
+  out["duration"] = t.duration;
+  out["times"] = t.times;
+  out["positions"] = pathJson(t.positions);
+  out["velocities"] = pathJson(t.velocities);
+  out["accelerations"] = pathJson(t.accelerations);
+  out["per_segment_duration"] = t.per_segment_duration;
+  out["max_deviation"] = t.max_deviation;
+  out["min_distance"] = number(t.min_distance);
+  out["time_s"] = t.time_s;
+  return out;
+}
+
+/** goal, goal_pose_error and goal_pose (goal_pose problems), trajectory (--trajectory). */
+void addGoalAndTrajectory(const PlanResult& result, nlohmann::json& out) {
+  if (result.goal_pose) {
+    out["goal_pose"] = goalPoseJson(*result.goal_pose);
+    if (result.goal_pose->chosen >= 0) {
+      const GoalPoseReport::Candidate& chosen =
+          result.goal_pose->candidates[std::size_t(result.goal_pose->chosen)];
+      out["goal"] = chosen.goal;
+      out["goal_pose_error"] = {{"position", chosen.position_error},
+                                {"orientation", chosen.orientation_error}};
+    }
+  }
+  if (result.trajectory) out["trajectory"] = trajectoryJson(*result.trajectory);
+}
+
 }  // namespace
 
 nlohmann::json pathJson(const Path& path) {
@@ -99,6 +148,7 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
   nlohmann::json parameters = nlohmann::json::object();
   for (const auto& [name, value] : result.parameters) parameters[name] = parameterJson(value);
   out["parameters"] = parameters;
+  addGoalAndTrajectory(result, out);
   return out;
 }
 

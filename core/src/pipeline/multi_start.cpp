@@ -79,6 +79,7 @@ void runOnPool(const std::vector<Problem>& problems, const PluginRegistry& regis
       if (budget.cancelled()) return;
       PlanOptions run_options;
       run_options.cancel = &budget;
+      run_options.trajectory = options.trajectory;
       try {
         out.runs[k].result = plan(problems[k], registry, run_options);
         out.runs[k].ran = true;

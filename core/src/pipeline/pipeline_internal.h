@@ -49,4 +49,11 @@ void optimizeStage(const Problem& problem, const PluginRegistry& registry, const
 void smoothStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
                  const Scene& scene, const Path& guess, const PlanOptions& options, PlanResult& result);
 
+/** A goal_pose problem: inverse kinematics, then plan() to each solution found; the shortest
+ *  success is returned with result.goal_pose. */
+PlanResult planToPose(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options);
+/** With PlanOptions::trajectory, times a successful result's path (result.trajectory). */
+void trajectoryStage(const Problem& problem, const Scene& scene, const PlanOptions& options,
+                     PlanResult& result);
+
 }  // namespace varplan::detail

@@ -6,6 +6,7 @@ std::string toString(PlanStatus status) {
   switch (status) {
     case PlanStatus::Success: return "success";
     case PlanStatus::NoSeed: return "no_seed";
+    case PlanStatus::NoGoal: return "no_goal";
     case PlanStatus::OptimizerFailed: return "optimizer_failed";
     case PlanStatus::InvalidInput: return "invalid_input";
     case PlanStatus::InternalError: return "internal_error";
@@ -17,6 +18,7 @@ int exitCode(PlanStatus status) {
   switch (status) {
     case PlanStatus::Success: return 0;
     case PlanStatus::NoSeed:
+    case PlanStatus::NoGoal:
     case PlanStatus::OptimizerFailed: return 1;
     case PlanStatus::InvalidInput: return 2;
     case PlanStatus::InternalError: return 3;

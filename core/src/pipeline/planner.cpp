@@ -164,7 +164,9 @@ void improveStage(const Problem& problem, const PluginRegistry& registry, const 
 }  // namespace
 
 PlanResult plan(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options) {
+  if (problem.goal_pose) return detail::planToPose(problem, registry, options);
   PlanResult result;
+  result.goal = problem.goal;
   const ResolvedPlugins resolved = resolveStage(problem, registry, options, result);
   const Scene scene = sceneStage(problem, registry, result);
   Path seed;
@@ -185,6 +187,7 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
     }
   }
   reportClearance(problem, scene, result);
+  detail::trajectoryStage(problem, scene, options, result);
   return result;
 }
 

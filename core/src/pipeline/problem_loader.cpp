@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "motion_sections.h"
 #include "varplan/kit/loading/input_file.h"
 #include "varplan/kit/loading/yaml_fields.h"
 #include "varplan/pipeline/problem.h"
@@ -214,6 +215,59 @@ void readRobotOptions(const detail::Fields& doc, const fs::path& folder, Problem
   }
 }
 
+/** `goal` (joint values) or `goal_pose` (a link's pose), exactly one of them. */
+void readGoal(const detail::Fields& doc, Problem& problem) {
+  if (!doc.has("goal_pose")) {
+    problem.goal = doc.numbers("goal");
+    return;
+  }
+  if (doc.has("goal")) doc.fail("goal_pose", "give either `goal` or `goal_pose`, not both");
+  problem.goal_pose = detail::readGoalPose(doc);
+}
+
+/** angle_unit, start, goal (or goal_pose) and padding. */
+void readEnds(const detail::Fields& doc, Problem& problem) {
+  const std::string unit = doc.string("angle_unit", "deg");
+  if (unit != "deg" && unit != "rad") doc.fail("angle_unit", "must be 'deg' or 'rad', got '" + unit + "'");
+  problem.angle_unit = unit == "deg" ? AngleUnit::Degrees : AngleUnit::Radians;
+  problem.start = doc.numbers("start");
+  readGoal(doc, problem);
+  problem.padding = doc.number("padding", 0.0);
+  if (problem.padding < 0.0) doc.fail("padding", "must be >= 0");
+}
+
+/** The contract's top-level keys and varplan's additions (docs/problem-format.md). */
+void allowTopLevelKeys(const detail::Fields& doc) {
+  doc.allowOnly({"format_version",
+                 "robot",
+                 "world",
+                 "angle_unit",
+                 "start",
+                 "goal",
+                 "padding",
+                 "srdf",
+                 "tip_link",
+                 "allowed_collisions",
+                 "pipeline",
+                 "clearance",
+                 "plugins",
+                 "seed_planner",
+                 "bvp_solver",
+                 "path_shortener",
+                 "collision_backend",
+                 "variational",
+                 "multi_start",
+                 "goal_pose",
+                 "trajectory"});
+}
+
+/** Where each key of a section was read, for errors found after loading. */
+void recordLocations(const detail::Fields& doc, const char* section, Problem& problem) {
+  if (!doc.has(section)) return;
+  const detail::Fields fields = doc.map(section);
+  for (const std::string& key : fields.keys()) problem.key_locations[fields.path(key)] = fields.where(key);
+}
+
 }  // namespace
 
 std::pair<std::string, YAML::Node> parseOverride(const std::string& argument) {
@@ -247,9 +301,7 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
     locator.addOverride(parseOverride(argument).first, argument);
   }
   const detail::Fields doc(root, "", locator);
-  doc.allowOnly({"format_version", "robot", "world", "angle_unit", "start", "goal", "padding", "srdf",
-                 "tip_link", "allowed_collisions", "pipeline", "clearance", "plugins", "seed_planner",
-                 "bvp_solver", "path_shortener", "collision_backend", "variational", "multi_start"});
+  allowTopLevelKeys(doc);
   const long long version = doc.integer("format_version", kFormatVersion);  // compared before any cast
   if (version != kFormatVersion) {
     doc.fail("format_version", "unsupported version " + std::to_string(version) +
@@ -261,16 +313,10 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   requireInputFile(doc, "world", problem.world_file, "world file");
   problem.world = loadWorld(problem.world_file);
 
-  const std::string unit = doc.string("angle_unit", "deg");
-  if (unit != "deg" && unit != "rad") doc.fail("angle_unit", "must be 'deg' or 'rad', got '" + unit + "'");
-  problem.angle_unit = unit == "deg" ? AngleUnit::Degrees : AngleUnit::Radians;
-  problem.start = doc.numbers("start");
-  problem.goal = doc.numbers("goal");
-  problem.padding = doc.number("padding", 0.0);
-  if (problem.padding < 0.0) doc.fail("padding", "must be >= 0");
+  readEnds(doc, problem);
 
-  for (const char* key : {"robot", "world", "start", "goal"}) problem.key_locations[key] = doc.where(key);
-  for (const char* key : {"pipeline", "clearance"}) {
+  for (const char* key : {"robot", "world", "start"}) problem.key_locations[key] = doc.where(key);
+  for (const char* key : {"pipeline", "clearance", "goal", "goal_pose", "trajectory"}) {
     if (doc.has(key)) problem.key_locations[key] = doc.where(key);
   }
   if (doc.has("plugins")) {
@@ -286,11 +332,10 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   readPluginSections(doc, "path_shortener", problem.path_shortener_sections);
   readPluginSections(doc, "collision_backend", problem.collision_backend_sections);
   readVariational(doc, problem.variational);
-  if (doc.has("variational")) {
-    const detail::Fields v = doc.map("variational");
-    for (const std::string& key : v.keys()) problem.key_locations[v.path(key)] = v.where(key);
-  }
   readMultiStart(doc, problem.multi_start);
+  if (doc.has("trajectory")) detail::readTrajectory(doc, problem.trajectory);
+  for (const char* section : {"variational", "goal_pose", "trajectory"})
+    recordLocations(doc, section, problem);
   return problem;
 }
 

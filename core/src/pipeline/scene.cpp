@@ -1,6 +1,7 @@
 // The pipeline's first stages: plugins resolved and validated, the scene built, the ends checked.
 #include <sstream>
 
+#include "motion_sections.h"
 #include "pipeline_internal.h"
 #include "plugin_parameters.h"
 #include "varplan/plugin/errors.h"
@@ -74,6 +75,7 @@ Scene buildScene(const Problem& problem, const PluginRegistry& registry) {
   scene.robot_plugin = selected.robot;
   scene.collision_plugin = selected.collision;
   scene.robot = registry.createRobotModel(selected.robot, problem.robot, locate(problem, "plugins.robot"));
+  detail::validateMotionOptions(problem, *scene.robot);
   if (scene.robot->dof() > kMaxRobotJoints) {  // for robot plugins that do not check it themselves
     throw InputError(problem.robot.file.string(), "the robot has " + std::to_string(scene.robot->dof()) +
                                                       " moving joints; at most " +
@@ -137,7 +139,9 @@ CheckReport checkEndpoints(const Problem& problem, const Scene& scene) {
     return end;
   };
   report.start = inspect(problem.start, "start");
-  report.goal = inspect(problem.goal, "goal");
+  // A goal_pose has no goal configuration until inverse kinematics finds one (when planning).
+  report.goal = problem.goal_pose ? report.start : inspect(problem.goal, "goal");
+  if (problem.goal_pose) report.goal.name = "start";
   return report;
 }
 

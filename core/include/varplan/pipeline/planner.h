@@ -76,7 +76,8 @@ struct CheckReport {
 /** \brief Builds the scene and checks that start and goal are within limits and free. */
 CheckReport checkEndpoints(const Problem& problem, const Scene& scene);
 
-enum class PlanStatus { Success, NoSeed, OptimizerFailed, InvalidInput, InternalError };
+/** NoGoal: a goal_pose that no collision-free configuration within the joint limits reaches. */
+enum class PlanStatus { Success, NoSeed, NoGoal, OptimizerFailed, InvalidInput, InternalError };
 /** \brief The contract's status string ("success", "no_seed", ...). */
 std::string toString(PlanStatus status);
 /** \brief The contract's exit code for a status (0, 1, 2, 3). */
@@ -112,6 +113,35 @@ struct ClearanceShortfall {
   double min_distance = 0.0;  ///< the least point distance in the run (world units)
 };
 
+/** \brief The timed path of `--trajectory` (problem units: angle_unit, metres, seconds). */
+struct TrajectoryReport {
+  std::vector<double> times;
+  Path positions, velocities, accelerations;
+  double duration = 0.0;
+  double per_segment_duration = 0.0;  ///< rest-to-rest along each path segment: the baseline
+  double max_deviation = 0.0;         ///< the corner blends' bound that certified (angle_unit)
+  double min_distance = 0.0;          ///< certified clearance of the positions as a path
+  double time_s = 0.0;
+};
+
+/** \brief How a goal_pose was turned into a goal configuration. */
+struct GoalPoseReport {
+  struct Candidate {
+    std::vector<double> goal;  ///< problem units
+    double position_error = 0.0, orientation_error = 0.0;
+    std::string status;        ///< the plan's status to this goal; "not_planned" past the time limit
+    double path_length = 0.0;  ///< of the returned path, when status is success
+    double time_s = 0.0;
+  };
+  std::vector<Candidate> candidates;  ///< distinct collision-free solutions, nearest the start first
+  int chosen = -1;                    ///< index of the goal of the returned path
+  int attempts = 0;                   ///< inverse-kinematics starts made
+  int reached = 0;                    ///< starts that reached the pose within tolerance
+  int colliding = 0;                  ///< of those, how many were in collision
+  bool cut_short = false;             ///< goal_pose.time_limit passed before every candidate was planned
+  double search_time_s = 0.0;         ///< inverse kinematics alone
+};
+
 struct PlanResult {
   PlanStatus status = PlanStatus::InternalError;
   std::string message;
@@ -129,6 +159,9 @@ struct PlanResult {
   std::map<std::string, ParameterValue> parameters;  ///< every effective parameter
   double clearance = 0.0;                            ///< the clearance the path was to keep
   std::vector<ClearanceShortfall> below_clearance;   ///< where the returned path could not
+  std::optional<TrajectoryReport> trajectory;        ///< with PlanOptions::trajectory
+  std::optional<GoalPoseReport> goal_pose;           ///< when the problem gives a goal_pose
+  std::vector<double> goal;                          ///< the goal planned to, problem units
 };
 
 struct PlanOptions {
@@ -136,6 +169,7 @@ struct PlanOptions {
   /** Called with each accepted relaxation iterate (iteration, path in internal units). */
   std::function<void(int, const Path&)> on_iterate;
   std::function<void(const std::string&)> progress;  ///< progress messages (the CLI prints them)
+  bool trajectory = false;  ///< time the returned path (result.trajectory; `varplan plan --trajectory`)
 };
 
 /** \brief Runs the whole pipeline. Throws InputError for invalid input (including a start

@@ -25,6 +25,8 @@ inline constexpr int kMaxMeshPoints = 2000;          ///< variational.mesh_point
 inline constexpr int kMaxIterationsLimit = 1000000;  ///< variational.max_iterations
 inline constexpr int kMaxMultiStartSeeds = 1000;     ///< multi_start.seeds
 inline constexpr int kMaxMultiStartThreads = 256;    ///< multi_start.threads
+inline constexpr int kMaxGoalPoseSolutions = 100;    ///< goal_pose.solutions
+inline constexpr int kMaxGoalPoseAttempts = 100000;  ///< goal_pose.attempts
 ///@}
 
 /** \brief Plugin names by kind; an empty robot or collision name means "chosen from the robot file". */
@@ -69,6 +71,31 @@ struct MultiStartOptions {
   std::string guess_planner = "straight_line";
 };
 
+/** \brief A pose one link must reach instead of a goal configuration (`goal_pose`). */
+struct PoseGoal {
+  std::string link;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();               ///< world frame, metres
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< normalised
+  double position_tolerance = 1.0e-3;                               ///< m
+  double orientation_tolerance = 0.01;                              ///< rad
+  /** Distinct collision-free inverse-kinematics solutions planned to; the shortest path wins. */
+  int solutions = 4;
+  int attempts = 200;  ///< inverse-kinematics starts (the start configuration, then random ones)
+  /** Seconds for the whole search (inverse kinematics and the plans); once it passes, no
+   *  further solution is planned to and the result says so. */
+  double time_limit = 60.0;
+};
+
+/** \brief How `varplan plan --trajectory` times the path (`trajectory` section). */
+struct TrajectoryOptions {
+  std::vector<double> max_velocity;      ///< angle_unit/s; one value for all; empty: the robot's
+  std::vector<double> max_acceleration;  ///< angle_unit/s^2; one value for all; empty: derived
+  double sample_period = 0.01;           ///< s
+  /** Joint-space distance (angle_unit) a corner's blend may keep from the corner; unset:
+   *  0.05 rad. Halved until the timed path certifies (0: stop at every corner). */
+  std::optional<double> max_deviation;
+};
+
 /** \brief One key of a plugin's problem-file section, kept as YAML text until the plugin is
  *  selected and the key's declared type and range are known. */
 struct RawParameter {
@@ -88,7 +115,8 @@ struct Problem {
   World world;
   AngleUnit angle_unit = AngleUnit::Degrees;
   std::vector<double> start;  ///< verbatim, in angle_unit (metres for prismatic joints)
-  std::vector<double> goal;
+  std::vector<double> goal;   ///< empty when goal_pose is given
+  std::optional<PoseGoal> goal_pose;
   double padding = 0.0;
   PipelinePreset pipeline = PipelinePreset::Default;
   /** World units; the distance the path should keep wherever free space allows (a target,
@@ -104,6 +132,7 @@ struct Problem {
   std::map<std::string, PluginSection> collision_backend_sections;
   VariationalOptions variational;
   MultiStartOptions multi_start;
+  TrajectoryOptions trajectory;
   /** Where top-level and plugin keys were read ("file:line:column" or a --set argument),
    *  for errors found after loading. */
   std::map<std::string, std::string> key_locations;

@@ -4,6 +4,7 @@
  */
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <vector>
 
 namespace varplan {
@@ -21,6 +22,9 @@ enum class JointKind { Revolute, Prismatic };
 struct JointLimit {
   double lower;
   double upper;
+  /** The joint's speed limit (rad/s or m/s, the URDF's `velocity`); infinity when the robot
+   *  file gives none. */
+  double velocity = std::numeric_limits<double>::infinity();
 };
 
 /** \brief Unit of angles in problem files and reported results. */

@@ -1,0 +1,124 @@
+// A goal_pose planned as joint goals: inverse kinematics finds distinct collision-free
+// configurations that reach the pose, the pipeline plans to each (nearest the start first)
+// while goal_pose.time_limit allows, and the shortest returned path wins.
+#include <chrono>
+
+#include "pipeline_internal.h"
+#include "varplan/pipeline/inverse_kinematics.h"
+#include "varplan/plugin/errors.h"
+#include "varplan/plugin/path_utils.h"
+
+namespace varplan::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void recordPoseParameters(const PoseGoal& pose, PlanResult& result) {
+  auto& p = result.parameters;
+  p["goal_pose.link"] = pose.link;
+  p["goal_pose.position_tolerance"] = pose.position_tolerance;
+  p["goal_pose.orientation_tolerance"] = pose.orientation_tolerance;
+  p["goal_pose.solutions"] = std::int64_t{pose.solutions};
+  p["goal_pose.attempts"] = std::int64_t{pose.attempts};
+  p["goal_pose.time_limit"] = pose.time_limit;
+}
+
+/** The link the pose names, after checking that the start is within the limits and free. */
+int checkedLink(const Problem& problem, const Scene& scene) {
+  const int link = findLink(*scene.robot, problem.goal_pose->link);  // buildScene checked it exists
+  Problem probe = problem;  // checkEndpoints with the start at both ends reports the start alone
+  probe.goal = problem.start;
+  probe.goal_pose.reset();
+  const CheckReport check = checkEndpoints(probe, scene);
+  if (!check.ok()) throw InputError(locate(problem, "start"), check.problemDescription(*scene.backend));
+  return link;
+}
+
+PlanResult noGoal(const Problem& problem, const Scene& scene, const GoalSearch& search,
+                  GoalPoseReport report) {
+  PlanResult result;
+  result.status = PlanStatus::NoGoal;
+  result.dof = scene.robot->dof();
+  result.plugins = problem.plugins;
+  result.plugins.robot = scene.robot_plugin;
+  result.plugins.collision = scene.collision_plugin;
+  const std::string link = "link " + problem.goal_pose->link;
+  if (search.reached == 0) {
+    result.message = "goal_pose: no configuration within the joint limits brings " + link +
+                     " to the pose within tolerance (" + std::to_string(search.attempts) +
+                     " inverse-kinematics starts; closest: position error " +
+                     formatDouble(search.closest.position) + " m, orientation error " +
+                     formatDouble(search.closest.orientation) + " rad)";
+  } else {
+    result.message = "goal_pose: every one of the " + std::to_string(search.reached) +
+                     " configurations that bring " + link +
+                     " to the pose collides (first: " + search.collision + ")";
+  }
+  recordPoseParameters(*problem.goal_pose, result);
+  result.goal_pose = std::move(report);
+  return result;
+}
+
+/** Plans to one candidate goal; keeps the result if it is the shortest success so far. */
+void planCandidate(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options,
+                   std::size_t index, GoalPoseReport& report, std::optional<PlanResult>& best) {
+  GoalPoseReport::Candidate& candidate = report.candidates[index];
+  Problem joint = problem;
+  joint.goal_pose.reset();
+  joint.goal = candidate.goal;
+  const auto started = Clock::now();
+  PlanResult result = plan(joint, registry, options);
+  candidate.time_s = secondsSince(started);
+  candidate.status = toString(result.status);
+  if (result.status == PlanStatus::Success) candidate.path_length = pathLength(result.path);
+  const bool better =
+      result.status == PlanStatus::Success &&
+      (!best || best->status != PlanStatus::Success || candidate.path_length < pathLength(best->path));
+  if (better || !best) {
+    best = std::move(result);
+    report.chosen = static_cast<int>(index);
+  }
+}
+
+}  // namespace
+
+PlanResult planToPose(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options) {
+  const PoseGoal& pose = *problem.goal_pose;
+  const auto started = Clock::now();
+  const auto deadline =
+      started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(pose.time_limit));
+  const Scene scene = buildScene(problem, registry);
+  const int link = checkedLink(problem, scene);
+  if (options.progress) options.progress("goal_pose: inverse kinematics for link " + pose.link);
+  const GoalSearch search = findGoalConfigurations(*scene.robot, *scene.backend, link, pose,
+                                                   toInternal(problem, *scene.robot, problem.start, "start"),
+                                                   problem.rng_seed, deadline);
+  GoalPoseReport report;
+  report.attempts = search.attempts;
+  report.reached = search.reached;
+  report.colliding = search.colliding;
+  report.search_time_s = secondsSince(started);
+  for (std::size_t k = 0; k < search.solutions.size(); ++k) {
+    report.candidates.push_back({toProblemUnits(problem, *scene.robot, search.solutions[k]),
+                                 search.errors[k].position, search.errors[k].orientation, "not_planned", 0.0,
+                                 0.0});
+  }
+  if (report.candidates.empty()) return noGoal(problem, scene, search, std::move(report));
+  if (options.progress) {
+    options.progress("goal_pose: " + std::to_string(report.candidates.size()) +
+                     " distinct free solutions in " + std::to_string(search.attempts) + " starts");
+  }
+  std::optional<PlanResult> best;
+  for (std::size_t k = 0; k < report.candidates.size(); ++k) {
+    if (best && Clock::now() >= deadline) {  // the first candidate is always planned
+      report.cut_short = true;
+      break;
+    }
+    planCandidate(problem, registry, options, k, report, best);
+  }
+  recordPoseParameters(pose, *best);
+  best->goal_pose = std::move(report);
+  return std::move(*best);
+}
+
+}  // namespace varplan::detail
