@@ -15,6 +15,7 @@ add_library(varplan_core SHARED
   src/pipeline/method.cpp
   src/pipeline/multi_start.cpp
   src/pipeline/derived_settings.cpp
+  src/pipeline/goal_slide.cpp
   src/pipeline/inverse_kinematics.cpp
   src/pipeline/motion_sections.cpp
   src/pipeline/optimize_stage.cpp

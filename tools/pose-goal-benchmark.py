@@ -6,7 +6,8 @@ tools/import-staged-mbm.sh), `varplan goal-pose --link LINK` writes the pose pro
 both are planned with `varplan plan` (and --set options). Prints a Markdown summary: success
 rates, the largest pose error, the chosen goal's path length against the joint goal's, times.
 
-Usage: tools/pose-goal-benchmark.py --varplan BIN --link panda_hand --out DIR [--set K=V ...] PROBLEM...
+Usage: tools/pose-goal-benchmark.py --varplan BIN --link panda_hand --out DIR [--set K=V ...]
+       [--pose-set K=V ...] PROBLEM...
 """
 import argparse
 import json
@@ -37,7 +38,8 @@ def row(varplan, problem, args):
     subprocess.run([varplan, "goal-pose", problem, "--link", args.link, "-o", pose_problem], check=True,
                    stdout=subprocess.DEVNULL)
     joint, joint_wall, _ = plan(varplan, problem, args.set, os.path.join(args.out, name + ".joint.json"))
-    pose, pose_wall, code = plan(varplan, pose_problem, args.set, os.path.join(args.out, name + ".pose.json"))
+    pose, pose_wall, code = plan(varplan, pose_problem, args.set + args.pose_set,
+                                 os.path.join(args.out, name + ".pose.json"))
     out = {"problem": name, "joint_status": joint["status"], "pose_status": pose["status"], "pose_exit": code,
            "joint_wall_s": joint_wall, "pose_wall_s": pose_wall}
     if joint["status"] == "success":
@@ -50,6 +52,7 @@ def row(varplan, problem, args):
         out["candidates"] = len(search["candidates"])
         out["planned"] = sum(c["status"] != "not_planned" for c in search["candidates"])
         out["ik_time_s"] = search["search_time_s"]
+        out["slide_gain"] = search.get("slide_gain", 0.0)
     return out
 
 
@@ -75,6 +78,10 @@ def summary(rows):
     if ratios:
         lines += [f"| path length, pose / joint goal, median (on {len(ratios)} both solved) | {statistics.median(ratios):.3f} |",
                   f"| ... shorter with the pose goal | {sum(x < 0.999 for x in ratios)}/{len(ratios)} |"]
+    slid = [r for r in pose_ok if r.get("slide_gain", 0.0) > 0.0]
+    if pose_ok:
+        lines.append(f"| goal slid along the goal set | {len(slid)}/{len(pose_ok)} (median gain "
+                     f"{statistics.median([r['slide_gain'] for r in slid]) if slid else 0:.3g}) |")
     others = sorted({r["pose_status"] for r in rows} - {"success"})
     for status in others:
         lines.append(f"| pose goal: {status} | {sum(r['pose_status'] == status for r in rows)} |")
@@ -86,7 +93,8 @@ def main():
     parser.add_argument("--varplan", default="build/release/bin/varplan")
     parser.add_argument("--link", required=True)
     parser.add_argument("--out", required=True)
-    parser.add_argument("--set", action="append", default=[])
+    parser.add_argument("--set", action="append", default=[], help="for both runs")
+    parser.add_argument("--pose-set", action="append", default=[], help="for the pose run only")
     parser.add_argument("problems", nargs="+")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)

@@ -118,10 +118,16 @@ TEST(PoseGoal, PlansToTheShortestOfTheSolutionsAndItsPathEndsAtThePose) {
       EXPECT_LE(chosen.path_length, c.path_length);
     }
   }
-  EXPECT_EQ(result.goal, chosen.goal);
   const std::vector<double> last(result.path.back().data(),
                                  result.path.back().data() + result.path.back().size());
-  EXPECT_EQ(last, chosen.goal);  // the path ends exactly at the goal reported
+  EXPECT_EQ(last, result.goal);  // the path ends exactly at the goal reported
+  if (report.slide_from_point < 0) {
+    EXPECT_EQ(result.goal, chosen.goal);
+  } else {  // the end slid along the goal set: shorter by the gain reported
+    EXPECT_GT(report.slide_gain, 0.0);
+    EXPECT_NEAR(pathLength(result.path), chosen.path_length - report.slide_gain, 1e-9 * chosen.path_length);
+    EXPECT_EQ(result.path.size(), std::size_t(report.slide_from_point) + 2);
+  }
   const std::vector<double> first(result.path.front().data(),
                                   result.path.front().data() + result.path.front().size());
   EXPECT_EQ(first, s.problem.start);

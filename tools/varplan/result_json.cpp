@@ -62,7 +62,9 @@ nlohmann::json goalPoseJson(const GoalPoseReport& report) {
           {"reached", report.reached},
           {"colliding", report.colliding},
           {"cut_short", report.cut_short},
-          {"search_time_s", report.search_time_s}};
+          {"search_time_s", report.search_time_s},
+          {"slide_from_point", report.slide_from_point},
+          {"slide_gain", report.slide_gain}};
 }
 
 nlohmann::json trajectoryJson(const TrajectoryReport& t) {
@@ -83,12 +85,10 @@ nlohmann::json trajectoryJson(const TrajectoryReport& t) {
 void addGoalAndTrajectory(const PlanResult& result, nlohmann::json& out) {
   if (result.goal_pose) {
     out["goal_pose"] = goalPoseJson(*result.goal_pose);
-    if (result.goal_pose->chosen >= 0) {
-      const GoalPoseReport::Candidate& chosen =
-          result.goal_pose->candidates[std::size_t(result.goal_pose->chosen)];
-      out["goal"] = chosen.goal;
-      out["goal_pose_error"] = {{"position", chosen.position_error},
-                                {"orientation", chosen.orientation_error}};
+    if (result.status == PlanStatus::Success) {  // the returned path's end
+      out["goal"] = result.goal;
+      out["goal_pose_error"] = {{"position", result.goal_pose->position_error},
+                                {"orientation", result.goal_pose->orientation_error}};
     }
   }
   if (result.trajectory) out["trajectory"] = trajectoryJson(*result.trajectory);

@@ -63,7 +63,7 @@ std::vector<double> limitValues(const Fields& fields, const char* key) {
 PoseGoal readGoalPose(const Fields& doc) {
   const Fields pose = doc.map("goal_pose");
   pose.allowOnly({"link", "position", "orientation", "rpy", "position_tolerance", "orientation_tolerance",
-                  "solutions", "attempts", "time_limit"});
+                  "solutions", "attempts", "time_limit", "slide"});
   PoseGoal goal;
   goal.link = pose.string("link");
   const std::vector<double> position = finiteNumbers(pose, "position", 3);
@@ -74,6 +74,7 @@ PoseGoal readGoalPose(const Fields& doc) {
   goal.solutions = pose.integerIn("solutions", goal.solutions, 1, kMaxGoalPoseSolutions);
   goal.attempts = pose.integerIn("attempts", goal.attempts, 1, kMaxGoalPoseAttempts);
   goal.time_limit = positive(pose, "time_limit", goal.time_limit);
+  goal.slide = pose.boolean("slide", goal.slide);
   return goal;
 }
 

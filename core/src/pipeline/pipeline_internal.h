@@ -52,6 +52,17 @@ void smoothStage(const Problem& problem, const PluginRegistry& registry, const R
 /** A goal_pose problem: inverse kinematics, then plan() to each solution found; the shortest
  *  success is returned with result.goal_pose. */
 PlanResult planToPose(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options);
+/** A shorter end for a pose goal's path: from point from_point straight to `goal`, another
+ *  configuration that reaches the pose; from_point -1 when none shortens the path. */
+struct GoalSlide {
+  int from_point = -1;
+  double gain = 0.0;  ///< internal units of joint-space length
+  Configuration goal;
+};
+/** The best such end: the new last segment certified at least `keep` from every obstacle. */
+GoalSlide slideGoal(const Scene& scene, int link, const PoseGoal& pose, const Path& path, double keep);
+/** Where the returned path comes closer than the clearance (result.below_clearance). */
+void reportClearance(const Problem& problem, const Scene& scene, PlanResult& result);
 /** With PlanOptions::trajectory, times a successful result's path (result.trajectory). */
 void trajectoryStage(const Problem& problem, const Scene& scene, const PlanOptions& options,
                      PlanResult& result);

@@ -135,21 +135,6 @@ void returnUnoptimized(const Problem& problem, const Scene& scene, const Path& p
   result.status = PlanStatus::Success;
 }
 
-/** Where the returned path comes closer than the clearance: runs of consecutive points. */
-void reportClearance(const Problem& problem, const Scene& scene, PlanResult& result) {
-  if (result.status != PlanStatus::Success || !(result.clearance > 0.0)) return;
-  const Path internal = toInternalPath(problem, *scene.robot, result.path);
-  for (std::size_t k = 0; k < internal.size(); ++k) {
-    const double d = scene.backend->distance(internal[k], false).distance;
-    if (d >= result.clearance) continue;
-    const bool extends = !result.below_clearance.empty() && result.below_clearance.back().last_point + 1 == k;
-    if (!extends) result.below_clearance.push_back({k, k, d});
-    ClearanceShortfall& run = result.below_clearance.back();
-    run.last_point = k;
-    run.min_distance = std::min(run.min_distance, d);
-  }
-}
-
 /** Shortens, then optimises (or returns the path as it is), from a certified seed. */
 void improveStage(const Problem& problem, const PluginRegistry& registry, const ResolvedPlugins& resolved,
                   const Scene& scene, const PlanOptions& options, PlanResult& result, Path& seed) {
@@ -162,6 +147,21 @@ void improveStage(const Problem& problem, const PluginRegistry& registry, const 
 }
 
 }  // namespace
+
+// Runs of consecutive points of the returned path closer than the clearance.
+void detail::reportClearance(const Problem& problem, const Scene& scene, PlanResult& result) {
+  if (result.status != PlanStatus::Success || !(result.clearance > 0.0)) return;
+  const Path internal = toInternalPath(problem, *scene.robot, result.path);
+  for (std::size_t k = 0; k < internal.size(); ++k) {
+    const double d = scene.backend->distance(internal[k], false).distance;
+    if (d >= result.clearance) continue;
+    const bool extends = !result.below_clearance.empty() && result.below_clearance.back().last_point + 1 == k;
+    if (!extends) result.below_clearance.push_back({k, k, d});
+    ClearanceShortfall& run = result.below_clearance.back();
+    run.last_point = k;
+    run.min_distance = std::min(run.min_distance, d);
+  }
+}
 
 PlanResult plan(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options) {
   if (problem.goal_pose) return detail::planToPose(problem, registry, options);
@@ -186,7 +186,7 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Pl
       throw InputError(locate(problem, error.where()), error.where() + ": " + error.message());
     }
   }
-  reportClearance(problem, scene, result);
+  detail::reportClearance(problem, scene, result);
   detail::trajectoryStage(problem, scene, options, result);
   return result;
 }

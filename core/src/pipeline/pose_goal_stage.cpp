@@ -21,6 +21,7 @@ void recordPoseParameters(const PoseGoal& pose, PlanResult& result) {
   p["goal_pose.solutions"] = std::int64_t{pose.solutions};
   p["goal_pose.attempts"] = std::int64_t{pose.attempts};
   p["goal_pose.time_limit"] = pose.time_limit;
+  p["goal_pose.slide"] = pose.slide;
 }
 
 /** The link the pose names, after checking that the start is within the limits and free. */
@@ -80,6 +81,41 @@ void planCandidate(const Problem& problem, const PluginRegistry& registry, const
   }
 }
 
+PathSummary& returnedSummary(PlanResult& result) {
+  if (result.optimized.ran) return result.optimized.path;
+  return result.shortened ? *result.shortened : *result.seed;
+}
+
+/** goal_pose.slide: the path ended earlier at another configuration reaching the pose, when
+ *  that is shorter and keeps min(clearance, the path's least distance); the result redone. */
+void slideStage(const Problem& problem, const Scene& scene, int link, const PlanOptions& options,
+                PlanResult& result) {
+  if (!problem.goal_pose->slide || result.status != PlanStatus::Success) return;
+  Problem joint = problem;
+  joint.goal_pose.reset();
+  joint.goal = result.goal;
+  const Path path = toInternalPath(joint, *scene.robot, result.path);
+  PathSummary& summary = returnedSummary(result);
+  const GoalSlide slide =
+      slideGoal(scene, link, *problem.goal_pose, path, std::min(result.clearance, summary.min_distance));
+  if (slide.from_point < 0) return;
+  Path internal(path.begin(), path.begin() + slide.from_point + 1);
+  internal.push_back(slide.goal);
+  joint.goal = toProblemUnits(joint, *scene.robot, slide.goal);
+  result.goal = joint.goal;
+  result.path = toProblemPath(joint, *scene.robot, internal);
+  summary = summarise(joint, scene, internal, summary.time_s);
+  result.goal_pose->slide_from_point = slide.from_point;
+  result.goal_pose->slide_gain = slide.gain * angleScale(problem);
+  result.below_clearance.clear();
+  reportClearance(joint, scene, result);
+  result.trajectory.reset();
+  trajectoryStage(joint, scene, options, result);
+  if (options.progress)
+    options.progress("goal_pose: the end slid along the goal set, length " +
+                     formatDouble(summary.path_length));
+}
+
 }  // namespace
 
 PlanResult planToPose(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options) {
@@ -118,6 +154,13 @@ PlanResult planToPose(const Problem& problem, const PluginRegistry& registry, co
   }
   recordPoseParameters(pose, *best);
   best->goal_pose = std::move(report);
+  slideStage(problem, scene, link, options, *best);
+  if (best->status == PlanStatus::Success) {
+    const PoseError error =
+        poseError(*scene.robot, toInternal(problem, *scene.robot, best->goal, "goal_pose"), link, pose);
+    best->goal_pose->position_error = error.position;
+    best->goal_pose->orientation_error = error.orientation;
+  }
   return std::move(*best);
 }
 

@@ -2,6 +2,8 @@
 // and acceleration limits; the samples, taken as a path, are certified like any path, and the
 // blends are tightened (at last to none: rest at every corner) until they are.
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
 
 #include "pipeline_internal.h"
 #include "varplan/kit/trajectory/time_parametrization.h"
@@ -82,6 +84,8 @@ void trajectoryStage(const Problem& problem, const Scene& scene, const PlanOptio
     if (attempt == kBlendTries) deviation = 0.0;
     const BlendedPath blended(path, deviation);
     const TimeProfile profile = timeOptimalProfile(blended, limits);
+    if (!std::isfinite(profile.duration()))  // a stall inside the path: a defect, not the input's
+      throw std::runtime_error("trajectory: the time profile stalls (infinite duration)");
     if (profile.duration() / problem.trajectory.sample_period > kMaxSamples) {
       throw InputError(locate(problem, "trajectory.sample_period"),
                        "trajectory.sample_period: the motion lasts " + formatDouble(profile.duration()) +

@@ -140,6 +140,12 @@ struct GoalPoseReport {
   int colliding = 0;                  ///< of those, how many were in collision
   bool cut_short = false;             ///< goal_pose.time_limit passed before every candidate was planned
   double search_time_s = 0.0;         ///< inverse kinematics alone
+  double position_error = 0.0;        ///< of the returned path's end (m)
+  double orientation_error = 0.0;     ///< (rad)
+  /** goal_pose.slide: the path was ended from this point straight to another configuration
+   *  that reaches the pose (-1: it was not), shortening it by slide_gain (angle_unit). */
+  int slide_from_point = -1;
+  double slide_gain = 0.0;
 };
 
 struct PlanResult {

@@ -84,6 +84,9 @@ struct PoseGoal {
   /** Seconds for the whole search (inverse kinematics and the plans); once it passes, no
    *  further solution is planned to and the result says so. */
   double time_limit = 60.0;
+  /** Let the path's end move along the configurations that reach the pose where that shortens
+   *  the path (a free end; docs/motion.md). */
+  bool slide = true;
 };
 
 /** \brief How `varplan plan --trajectory` times the path (`trajectory` section). */
