@@ -6,5 +6,5 @@ VARPLAN_REGISTER_PLUGINS(registrar) {
       "urdf",
       "URDF robot (urdfdom): revolute, continuous and prismatic joints to the tip link(s), "
       "box/cylinder/sphere/mesh collision geometry, SRDF disabled pairs",
-      {{".urdf", ".xml"}, "fcl"}, &varplan::urdf::loadUrdf);
+      {{".urdf", ".xml"}, "bullet"}, &varplan::urdf::loadUrdf);
 }
