@@ -34,6 +34,19 @@ std::pair<double, double> accelerationRange(const PathPoint& p, double x, const 
   return {lo, hi};
 }
 
+/** The greatest x in [0, x_max] where `holds` (true at 0 and false beyond some x), by bisection
+ *  to machine precision. */
+template <class Predicate>
+double greatestWhere(double x_max, Predicate holds) {
+  if (holds(x_max)) return x_max;
+  double low = 0.0, high = x_max;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (low + high);
+    (holds(mid) ? low : high) = mid;
+  }
+  return low;
+}
+
 /** The greatest x at which the point can move: the velocity limit, lowered (by bisection)
  *  to where some path acceleration still meets every acceleration limit. */
 double limitCurve(const PathPoint& p, const JointMotionLimits& limits) {
@@ -41,17 +54,10 @@ double limitCurve(const PathPoint& p, const JointMotionLimits& limits) {
   for (Eigen::Index i = 0; i < p.dq.size(); ++i) {
     if (std::abs(p.dq[i]) > kTiny) x_max = std::min(x_max, std::pow(limits.max_velocity[i] / p.dq[i], 2));
   }
-  auto feasible = [&](double x) {
+  return greatestWhere(x_max, [&](double x) {
     const auto [lo, hi] = accelerationRange(p, x, limits);
     return lo <= hi;
-  };
-  if (feasible(x_max)) return x_max;
-  double low = 0.0, high = x_max;
-  for (int k = 0; k < 60; ++k) {
-    const double mid = 0.5 * (low + high);
-    (feasible(mid) ? low : high) = mid;
-  }
-  return low;
+  });
 }
 
 /** Grid nodes over every piece of positive length, the piece of each interval, and the
@@ -84,17 +90,10 @@ void buildGrid(const BlendedPath& path, const JointMotionLimits& limits, TimePro
  *  x + 2 h u <= reachable_next. */
 double controllable(const PathPoint& p, double h, double x_max, double reachable_next,
                     const JointMotionLimits& limits) {
-  auto reaches = [&](double x) {
+  return greatestWhere(x_max, [&](double x) {
     const auto [lo, hi] = accelerationRange(p, x, limits);
     return lo <= hi && x + 2.0 * h * lo <= reachable_next;
-  };
-  if (reaches(x_max)) return x_max;
-  double low = 0.0, high = x_max;
-  for (int k = 0; k < 60; ++k) {
-    const double mid = 0.5 * (low + high);
-    (reaches(mid) ? low : high) = mid;
-  }
-  return low;
+  });
 }
 
 /** Backward: the controllable x at every node; forward: from rest, the greatest feasible path
