@@ -84,6 +84,18 @@ TEST(TimeParametrization, BlendingIsFasterThanRestingAtEveryCorner) {
   EXPECT_LT(blended, 0.8 * resting);
 }
 
+TEST(TimeParametrization, ANearlyStraightCornerIsPassedExactlyWithoutAStop) {
+  const Path corner{point({0, 0}), point({1, 0}), point({2, 1e-6})};  // a turn of 1e-6 rad
+  const BlendedPath path(corner, 0.05);
+  ASSERT_EQ(path.pieces().size(), 2u);
+  EXPECT_FALSE(path.pieces()[1].arc);
+  EXPECT_FALSE(path.pieces()[1].stop_at_start);
+  EXPECT_EQ(path.at(1, path.pieces()[1].start).q, corner[1]);  // through the corner itself
+  const JointMotionLimits limits = limitsOf({1.0, 1.0}, {2.0, 2.0});
+  const double duration = timeOptimalProfile(path, limits).duration();
+  EXPECT_NEAR(duration, restToRest(path.length(), 1, 2), 1e-3);  // as fast as one straight segment
+}
+
 /** A seeded random polyline of `points` points in `dof` joints. */
 Path randomPolyline(int dof, int points, std::uint64_t seed) {
   std::mt19937_64 rng(seed);

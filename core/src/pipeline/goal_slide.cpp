@@ -52,7 +52,8 @@ GoalSlide slideGoal(const Scene& scene, int link, const PoseGoal& pose, const Pa
     goal = slideToward(*scene.robot, link, pose, goal, path[k]);
     const double gain = tail[k] - (goal - path[k]).norm();
     if (gain <= best.gain + kLeastGain || !reaches(*scene.robot, link, pose, goal)) continue;
-    if (!(scene.checker->pathDistance({path[k], goal}).lower_bound >= keep)) continue;
+    const double clearance = scene.checker->pathDistance({path[k], goal}).lower_bound;
+    if (!(clearance > 0.0 && clearance >= keep)) continue;
     best.from_point = static_cast<int>(k);
     best.gain = gain;
     best.goal = goal;

@@ -7,9 +7,11 @@
 namespace varplan {
 namespace {
 
-constexpr double kSamePoint = 1e-12;     // points closer than this (internal units) are one
-constexpr double kStraightAngle = 1e-9;  // a smaller turn is no corner
-constexpr double kReversal = 1e-6;       // a turn within this of pi cannot be blended
+constexpr double kSamePoint = 1e-12;  // points closer than this (internal units) are one
+// A smaller turn is passed without a blend or a stop (its arc's centre, r / cos(angle / 2) away,
+// could not be placed accurately): the speed keeps its size and turns by the angle.
+constexpr double kStraightAngle = 1e-4;
+constexpr double kReversal = 1e-6;  // a turn within this of pi cannot be blended
 
 Path withoutRepeats(const Path& points) {
   Path out;
@@ -42,7 +44,12 @@ BlendedPath::BlendedPath(const Path& input, double max_deviation) {
     const double before = (p[i] - p[i - 1]).norm(), after = (p[i + 1] - p[i]).norm();
     const Eigen::VectorXd y1 = (p[i] - p[i - 1]) / before, y2 = (p[i + 1] - p[i]) / after;
     const double angle = std::acos(std::clamp(y1.dot(y2), -1.0, 1.0));
-    if (angle < kStraightAngle) continue;
+    if (angle < kStraightAngle) {  // through the point, no blend and no stop: the path stays exact
+      addStraight(cursor, p[i], stop);
+      cursor = p[i];
+      stop = false;
+      continue;
+    }
     const double half = angle / 2.0;
     const double reach =
         std::min({before / 2.0, after / 2.0, max_deviation * std::sin(half) / (1.0 - std::cos(half))});
