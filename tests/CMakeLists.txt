@@ -192,6 +192,12 @@ foreach(limit IN ITEMS "variational.mesh_points=100000000|variational.mesh_point
   add_test(NAME bad_input.limit.${name} COMMAND ${expect} 2 "${pattern}"
     $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set ${setting})
 endforeach()
+add_test(NAME bad_input.limit.trajectory_velocity_tiny COMMAND ${expect} 2
+  "--set trajectory.max_velocity=1e-9: trajectory.max_velocity: every value must be from 1e-06 to 1e.06"
+  $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --trajectory --set trajectory.max_velocity=1e-9)
+add_test(NAME bad_input.limit.goal_pose_time_limit COMMAND ${expect} 2
+  "--set goal_pose.time_limit=1e300: goal_pose.time_limit: must be at most 1e.06 s"
+  $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/seven_dof_pose.yaml --set goal_pose.time_limit=1e300)
 add_test(NAME bad_input.name_too_long COMMAND ${expect} 2 "robot: .* cannot read the robot file: File name too long"
   $<TARGET_FILE:varplan> plan ${CMAKE_CURRENT_SOURCE_DIR}/data/good/free_move.yaml --set robot=aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa.yaml)
 add_test(NAME bad_input.limit.max_step_negative COMMAND ${expect} 2 "--max-step: must be a positive number"

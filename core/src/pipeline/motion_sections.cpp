@@ -46,7 +46,11 @@ Eigen::Quaterniond readOrientation(const Fields& pose) {
   return q.normalized();
 }
 
-/** One value for every joint or one per joint, each positive. */
+constexpr double kLeastLimit = 1e-6, kGreatestLimit = 1e6;  // angle_unit/s (or /s^2)
+constexpr double kLongestSearch = 1e6;                      // s: goal_pose.time_limit
+
+/** One value for every joint or one per joint, each within [kLeastLimit, kGreatestLimit]
+ *  (beyond them the profile's squared speeds underflow or overflow). */
 std::vector<double> limitValues(const Fields& fields, const char* key) {
   const YAML::Node node = fields.node(key);
   const std::vector<double> values =
@@ -54,6 +58,7 @@ std::vector<double> limitValues(const Fields& fields, const char* key) {
   if (values.empty()) fields.fail(key, "expected one number or one per joint");
   for (double v : values) {
     if (!(v > 0.0) || !std::isfinite(v)) fields.fail(key, "every value must be a positive finite number");
+    if (v < kLeastLimit || v > kGreatestLimit) fields.fail(key, "every value must be from 1e-06 to 1e+06");
   }
   return values;
 }
@@ -74,6 +79,7 @@ PoseGoal readGoalPose(const Fields& doc) {
   goal.solutions = pose.integerIn("solutions", goal.solutions, 1, kMaxGoalPoseSolutions);
   goal.attempts = pose.integerIn("attempts", goal.attempts, 1, kMaxGoalPoseAttempts);
   goal.time_limit = positive(pose, "time_limit", goal.time_limit);
+  if (goal.time_limit > kLongestSearch) pose.fail("time_limit", "must be at most 1e+06 s");
   goal.slide = pose.boolean("slide", goal.slide);
   return goal;
 }

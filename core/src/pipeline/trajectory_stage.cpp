@@ -1,6 +1,7 @@
 // `--trajectory`: the returned path blended at its corners and timed under the joints' velocity
 // and acceleration limits; the samples, taken as a path, are certified like any path, and the
 // blends are tightened (at last to none: rest at every corner) until they are.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -37,7 +38,8 @@ JointMotionLimits motionLimits(const Problem& problem, const RobotModel& robot) 
   Eigen::VectorXd velocity(robot.dof());
   for (int j = 0; j < robot.dof(); ++j) {
     const double limit = robot.jointLimit(j).velocity;
-    velocity[j] = std::isfinite(limit) && limit > 0.0 ? limit : kDefaultVelocity;
+    // A robot file's absurd limit is held to the range the section accepts (docs/motion.md).
+    velocity[j] = std::isfinite(limit) && limit > 0.0 ? std::clamp(limit, 1e-6, 1e6) : kDefaultVelocity;
   }
   JointMotionLimits limits;
   limits.max_velocity = limitVector(problem, robot, problem.trajectory.max_velocity, velocity);
