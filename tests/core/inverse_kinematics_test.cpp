@@ -104,7 +104,10 @@ TEST(InverseKinematics, TheSearchFindsDistinctFreeSolutionsAndRepeatsForASeed) {
 }
 
 TEST(PoseGoal, PlansToTheShortestOfTheSolutionsAndItsPathEndsAtThePose) {
-  const Loaded s = load({"plugins.collision=bullet", "goal_pose.solutions=2"});
+  // Limits far beyond what the plans take, so that no time limit decides the outcome on a slow
+  // machine or under the sanitizers (the seed planner is deterministic when it finds a path).
+  const Loaded s = load({"plugins.collision=bullet", "goal_pose.solutions=2", "goal_pose.time_limit=100000",
+                         "seed_planner.time_limit=100000"});
   PlanOptions options;
   options.trajectory = true;
   const PlanResult result = plan(s.problem, test::installedPlugins(), options);
