@@ -24,15 +24,21 @@ void recordPoseParameters(const PoseGoal& pose, PlanResult& result) {
   p["goal_pose.slide"] = pose.slide;
 }
 
-/** The link the pose names, after checking that the start is within the limits and free. */
+/** The link the pose names, after checking that the start is within the limits and free
+ *  (checkEndpoints reports a goal_pose problem's start alone). */
 int checkedLink(const Problem& problem, const Scene& scene) {
   const int link = findLink(*scene.robot, problem.goal_pose->link);  // buildScene checked it exists
-  Problem probe = problem;  // checkEndpoints with the start at both ends reports the start alone
-  probe.goal = problem.start;
-  probe.goal_pose.reset();
-  const CheckReport check = checkEndpoints(probe, scene);
+  const CheckReport check = checkEndpoints(problem, scene);
   if (!check.ok()) throw InputError(locate(problem, "start"), check.problemDescription(*scene.backend));
   return link;
+}
+
+/** The problem with `goal` as its joint goal in place of the pose. */
+Problem jointProblem(const Problem& problem, const std::vector<double>& goal) {
+  Problem joint = problem;
+  joint.goal_pose.reset();
+  joint.goal = goal;
+  return joint;
 }
 
 PlanResult noGoal(const Problem& problem, const Scene& scene, const GoalSearch& search,
@@ -64,11 +70,10 @@ PlanResult noGoal(const Problem& problem, const Scene& scene, const GoalSearch& 
 void planCandidate(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options,
                    std::size_t index, GoalPoseReport& report, std::optional<PlanResult>& best) {
   GoalPoseReport::Candidate& candidate = report.candidates[index];
-  Problem joint = problem;
-  joint.goal_pose.reset();
-  joint.goal = candidate.goal;
+  PlanOptions untimed = options;  // the returned path alone is timed, once the goal is final
+  untimed.trajectory = false;
   const auto started = Clock::now();
-  PlanResult result = plan(joint, registry, options);
+  PlanResult result = plan(jointProblem(problem, candidate.goal), registry, untimed);
   candidate.time_s = secondsSince(started);
   candidate.status = toString(result.status);
   if (result.status == PlanStatus::Success) candidate.path_length = pathLength(result.path);
@@ -91,9 +96,7 @@ PathSummary& returnedSummary(PlanResult& result) {
 void slideStage(const Problem& problem, const Scene& scene, int link, const PlanOptions& options,
                 PlanResult& result) {
   if (!problem.goal_pose->slide || result.status != PlanStatus::Success) return;
-  Problem joint = problem;
-  joint.goal_pose.reset();
-  joint.goal = result.goal;
+  Problem joint = jointProblem(problem, result.goal);
   const Path path = toInternalPath(joint, *scene.robot, result.path);
   PathSummary& summary = returnedSummary(result);
   const GoalSlide slide =
@@ -109,8 +112,6 @@ void slideStage(const Problem& problem, const Scene& scene, int link, const Plan
   result.goal_pose->slide_gain = slide.gain * angleScale(problem);
   result.below_clearance.clear();
   reportClearance(joint, scene, result);
-  result.trajectory.reset();
-  trajectoryStage(joint, scene, options, result);
   if (options.progress)
     options.progress("goal_pose: the end slid along the goal set, length " +
                      formatDouble(summary.path_length));
@@ -155,6 +156,7 @@ PlanResult planToPose(const Problem& problem, const PluginRegistry& registry, co
   recordPoseParameters(pose, *best);
   best->goal_pose = std::move(report);
   slideStage(problem, scene, link, options, *best);
+  trajectoryStage(jointProblem(problem, best->goal), scene, options, *best);
   if (best->status == PlanStatus::Success) {
     const PoseError error =
         poseError(*scene.robot, toInternal(problem, *scene.robot, best->goal, "goal_pose"), link, pose);
