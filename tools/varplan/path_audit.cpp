@@ -24,9 +24,7 @@ bool endsAtGoal(const Problem& problem, const Scene& scene, const Configuration&
   }
   const int link = findLink(*scene.robot, problem.goal_pose->link);
   if (link < 0) return false;
-  const PoseError error = poseError(*scene.robot, q, link, *problem.goal_pose);
-  return error.position <= problem.goal_pose->position_tolerance &&
-         error.orientation <= problem.goal_pose->orientation_tolerance;
+  return withinTolerance(poseError(*scene.robot, q, link, *problem.goal_pose), *problem.goal_pose);
 }
 
 }  // namespace

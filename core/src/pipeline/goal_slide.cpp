@@ -17,9 +17,7 @@ constexpr double kMaxSlideStep = 0.2;  // rad (or m) per null-space step
 constexpr double kLeastGain = 1e-6;    // internal units: a shorter tail gains at least this
 
 bool reaches(const RobotModel& robot, int link, const PoseGoal& pose, const Configuration& q) {
-  const PoseError e = poseError(robot, q, link, pose);
-  return robot.withinLimits(q) && e.position <= pose.position_tolerance &&
-         e.orientation <= pose.orientation_tolerance;
+  return robot.withinLimits(q) && withinTolerance(poseError(robot, q, link, pose), pose);
 }
 
 /** From goal-set point g towards `toward` within the goal set: the step projected onto the

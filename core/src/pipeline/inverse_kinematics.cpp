@@ -37,10 +37,6 @@ Configuration clamped(const RobotModel& robot, Configuration q) {
   return q;
 }
 
-bool within(const PoseError& e, const PoseGoal& goal) {
-  return e.position <= goal.position_tolerance && e.orientation <= goal.orientation_tolerance;
-}
-
 double badness(const PoseError& e, const PoseGoal& goal) {
   return e.position / goal.position_tolerance + e.orientation / goal.orientation_tolerance;
 }
@@ -91,6 +87,10 @@ PoseError poseError(const RobotModel& robot, const Configuration& q, int link, c
   return {e.head<3>().norm() * goal.position_tolerance, e.tail<3>().norm() * goal.orientation_tolerance};
 }
 
+bool withinTolerance(const PoseError& error, const PoseGoal& goal) {
+  return error.position <= goal.position_tolerance && error.orientation <= goal.orientation_tolerance;
+}
+
 Configuration solveInverseKinematics(const RobotModel& robot, int link, const PoseGoal& goal,
                                      Configuration q) {
   q = clamped(robot, std::move(q));
@@ -134,7 +134,7 @@ GoalSearch findGoalConfigurations(const RobotModel& robot, const CollisionBacken
     const Configuration q = solveInverseKinematics(robot, link, goal, q0);
     const PoseError error = poseError(robot, q, link, goal);
     if (badness(error, goal) < badness(search.closest, goal)) search.closest = error;
-    if (!within(error, goal)) continue;
+    if (!withinTolerance(error, goal)) continue;
     ++search.reached;
     const DistanceResult distance = backend.distance(q);
     if (!(distance.distance > 0.0)) {

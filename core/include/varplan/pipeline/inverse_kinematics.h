@@ -27,6 +27,8 @@ int findLink(const RobotModel& robot, const std::string& name);
 Eigen::MatrixXd linkJacobian(const RobotModel& robot, const Configuration& q, int link);
 
 PoseError poseError(const RobotModel& robot, const Configuration& q, int link, const PoseGoal& goal);
+/** \brief Whether an error is within both of the goal's tolerances. */
+bool withinTolerance(const PoseError& error, const PoseGoal& goal);
 
 /** \brief Damped least squares from `q`, clamped to the joint limits, until the pose is within
  *  a tenth of the goal's tolerances or the steps stop helping. The result is within the limits

@@ -44,19 +44,16 @@ BlendedPath::BlendedPath(const Path& input, double max_deviation) {
     const double before = (p[i] - p[i - 1]).norm(), after = (p[i + 1] - p[i]).norm();
     const Eigen::VectorXd y1 = (p[i] - p[i - 1]) / before, y2 = (p[i + 1] - p[i]) / after;
     const double angle = std::acos(std::clamp(y1.dot(y2), -1.0, 1.0));
-    if (angle < kStraightAngle) {  // through the point, no blend and no stop: the path stays exact
-      addStraight(cursor, p[i], stop);
-      cursor = p[i];
-      stop = false;
-      continue;
-    }
+    const bool straight = angle < kStraightAngle;  // passed through, at speed
     const double half = angle / 2.0;
     const double reach =
-        std::min({before / 2.0, after / 2.0, max_deviation * std::sin(half) / (1.0 - std::cos(half))});
-    if (!(max_deviation > 0.0) || angle > M_PI - kReversal || !(reach > kSamePoint)) {
-      addStraight(cursor, p[i], stop);
+        straight
+            ? 0.0
+            : std::min({before / 2.0, after / 2.0, max_deviation * std::sin(half) / (1.0 - std::cos(half))});
+    if (straight || !(max_deviation > 0.0) || angle > M_PI - kReversal || !(reach > kSamePoint)) {
+      addStraight(cursor, p[i], stop);  // the path goes through the point itself
       cursor = p[i];
-      stop = true;
+      stop = !straight;  // an unblended corner: the motion rests there
       continue;
     }
     addStraight(cursor, p[i] - reach * y1, stop);
@@ -91,14 +88,6 @@ PathPoint BlendedPath::at(std::size_t index, double s) const {
   point.dq = c * piece.y - s_ * piece.x;
   point.ddq = -(c * piece.x + s_ * piece.y) / piece.radius;
   return point;
-}
-
-std::vector<double> BlendedPath::stopLengths() const {
-  std::vector<double> out;
-  for (const PathPiece& piece : pieces_) {
-    if (piece.stop_at_start) out.push_back(piece.start);
-  }
-  return out;
 }
 
 }  // namespace varplan

@@ -42,8 +42,6 @@ class BlendedPath {
   const std::vector<PathPiece>& pieces() const { return pieces_; }
   /** \brief The point at arc length s of piece `piece` (s is clamped to the piece). */
   PathPoint at(std::size_t piece, double s) const;
-  /** \brief Arc lengths of the corners the motion must stop at (unblended corners). */
-  std::vector<double> stopLengths() const;
 
  private:
   void addStraight(const Eigen::VectorXd& from, const Eigen::VectorXd& to, bool stop_at_start);
