@@ -16,6 +16,12 @@ option(VARPLAN_SANITIZE_THREAD "Build with ThreadSanitizer; only the tests that 
 option(VARPLAN_BUILD_TESTS "Build the tests" ON)
 option(VARPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(VARPLAN_BUILD_FUZZERS "Build the libFuzzer targets (clang only; instruments everything)" OFF)
+option(VARPLAN_BUILD_PYTHON "Build the Python package (pybind11; not in sanitizer builds)" ON)
+# Debian's interpreter, whose python3-dev and pybind11-dev the build uses, even where another
+# python3 (pyenv, a venv) comes first on PATH; -DPython3_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the bindings are built for")
+endif()
 
 include(GNUInstallDirs)
 
@@ -70,16 +76,31 @@ find_package(yaml-cpp REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(VarplanPlugin)
 
+if(VARPLAN_BUILD_TESTS OR VARPLAN_BUILD_FUZZERS)
+  enable_testing()  # before the folders whose CMakeLists add tests of their own (python, viewer)
+endif()
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(tools)
+if(NOT (VARPLAN_SANITIZE_THREAD OR VARPLAN_BUILD_FUZZERS))  # the ASan build checks varplan view too
+  add_subdirectory(viewer)
+endif()
+# A sanitized module cannot load into an uninstrumented interpreter: no bindings there.
+if(VARPLAN_BUILD_PYTHON AND NOT (VARPLAN_SANITIZE OR VARPLAN_SANITIZE_THREAD OR VARPLAN_BUILD_FUZZERS))
+  add_subdirectory(python)
+endif()
+# What a user runs, without the tests: the CLI, the plugins, the Python package, the viewer.
+add_custom_target(varplan_product DEPENDS varplan varplan_plugins)
+foreach(part _varplan varplan_viewer)
+  if(TARGET ${part})
+    add_dependencies(varplan_product ${part})
+  endif()
+endforeach()
 
 if(VARPLAN_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(VARPLAN_BUILD_FUZZERS)
-  enable_testing()
   add_subdirectory(tests/fuzz)
 endif()
 

@@ -1,5 +1,6 @@
 add_library(varplan_core SHARED
   src/kit/loading/input_file.cpp
+  src/kit/loading/mesh_uri.cpp
   src/kit/loading/source_locator.cpp
   src/kit/loading/yaml_fields.cpp
   src/kit/planar/planar_geometry.cpp

@@ -84,7 +84,8 @@ add_executable(varplan_tests ${thread_test_sources}
   core/smooth_penalty_test.cpp
   cli/bundled_problems_test.cpp
   cli/cli_json_test.cpp
-  cli/moveit_import_test.cpp)
+  cli/moveit_import_test.cpp
+  cli/progress_line_test.cpp)
 target_include_directories(varplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(varplan_tests PRIVATE ${test_defs})
 target_link_libraries(varplan_tests PRIVATE

@@ -16,11 +16,21 @@ add_library(varplan_cli STATIC
   varplan/import_command.cpp
   varplan/moveit_import.cpp
   varplan/path_audit.cpp
+  varplan/plan_document.cpp
   varplan/plan_command.cpp
   varplan/plugins_command.cpp
+  varplan/progress_line.cpp
   varplan/result_json.cpp
-  varplan/svg_writer.cpp)
+  varplan/svg_writer.cpp
+  varplan/view_command.cpp
+  varplan/view_data.cpp
+  varplan/view_page.cpp)
 target_include_directories(varplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The viewer's files, share/varplan/viewer, as seen from the core library's folder (the same
+# in the build tree, whose layout mirrors the prefix's).
+file(RELATIVE_PATH viewer_from_libdir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}
+     ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/varplan/viewer)
+target_compile_definitions(varplan_cli PRIVATE VARPLAN_VIEWER_FROM_LIBDIR="${viewer_from_libdir}")
 target_link_libraries(varplan_cli PUBLIC varplan_core nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(varplan varplan/main.cpp)

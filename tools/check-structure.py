@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fails (exit 1) when the code leaves the shape docs/architecture.md draws.
 
-- No function in core/, plugins/ or tools/ longer than 60 lines, counted from the line of its
+- No function in core/, plugins/, tools/ or python/ longer than 60 lines, counted from the line of its
   name to its closing brace as universal-ctags reports them (`line:` and `end:`); a lambda
   counts inside its function.
 - core/ includes only core headers (varplan/plugin, varplan/pipeline, varplan/kit) and its own
@@ -100,7 +100,7 @@ def self_test():
 
 def problems():
     core, plugins = tracked("core"), tracked("plugins")
-    found = long_functions(tracked("core", "plugins", "tools"))
+    found = long_functions(tracked("core", "plugins", "tools", "python"))
     found += include_problems(core, core_allows, "core includes only core headers")
     found += include_problems(plugins, plugin_allows, "a plugin includes core's interfaces and kits only")
     return found

@@ -12,7 +12,12 @@ packages=(
   libfcl-dev libccd-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libassimp-dev
   libompl-dev libboost-dev
   clang-16 libclang-rt-16-dev  # the fuzz build: libFuzzer's runtime is only a recommendation of clang-16
+  pybind11-dev python3-dev python3-numpy  # the Python package (docs/python.md)
+  chromium  # the viewer's browser test (docs/viewer.md)
 )
+# The viewer's bundle needs node and npm: Debian's, unless the machine has its own already
+# (NodeSource's nodejs ships npm and conflicts with Debian's npm package).
+if ! command -v npm > /dev/null; then packages+=(nodejs npm); fi
 
 # --figures: also what tools/reproduce-paper needs to draw (not needed to build or test).
 if [ "${1:-}" = "--figures" ]; then

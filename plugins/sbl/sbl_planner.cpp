@@ -30,6 +30,7 @@ constexpr int kProjectedJoints = 2;
 // bundled planar cases, which mostly meet before 2000, keep their seeds (80 of 80 runs).
 constexpr std::int64_t kFirstReprojection = 2000;  // milestones before the grid first changes
 constexpr std::int64_t kReprojectEvery = 200;      // milestones between two changes of the grid
+constexpr std::int64_t kProgressEvery = 4096;      // expansions between two progress reports
 
 struct Milestone {
   Configuration q;
@@ -68,6 +69,7 @@ class Search {
                        "no path within " + std::to_string(nodes_.size()) + " milestones");
       }
       ++statistics_.expansions;
+      if (request_.on_progress && expansion % kProgressEvery == 0) request_.on_progress(nodes_.size());
       if (static_cast<std::int64_t>(nodes_.size()) >= next_reprojection_) {
         next_reprojection_ = static_cast<std::int64_t>(nodes_.size()) + kReprojectEvery;
         reproject();

@@ -11,6 +11,7 @@
 #include "srdf_reader.h"
 #include "urdf_model.h"
 #include "urdf_numbers.h"
+#include "varplan/kit/loading/mesh_uri.h"
 #include "varplan/kit/spatial/bounding_box.h"
 #include "varplan/plugin/errors.h"
 #include "xml_document.h"
@@ -103,26 +104,6 @@ Eigen::Isometry3d toIsometry(const ::urdf::Pose& pose) {
   return result;
 }
 
-fs::path resolveMesh(const std::string& uri, const fs::path& folder) {
-  const std::string package = "package://", file = "file://";
-  if (uri.rfind(file, 0) == 0) return uri.substr(file.size());
-  if (uri.rfind(package, 0) == 0) {
-    // package://name/rest: the folder `name` found above the URDF, else rest beside it.
-    const std::string rest = uri.substr(package.size());
-    const auto slash = rest.find('/');
-    const std::string name = rest.substr(0, slash);
-    const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
-    for (fs::path dir = fs::absolute(folder); !dir.empty(); dir = dir.parent_path()) {
-      std::error_code error;  // the overloads that cannot throw
-      if (dir.filename() == name && fs::exists(dir / inside, error)) return dir / inside;
-      if (fs::exists(dir / name / inside, error)) return dir / name / inside;
-      if (dir == dir.parent_path()) break;
-    }
-    return folder / inside;
-  }
-  return folder / uri;
-}
-
 bool positiveFinite(double x) {
   return x > 0.0 && std::isfinite(x);
 }
@@ -162,7 +143,7 @@ Body toBody(const XmlDocument& doc, const TiXmlElement* link_element, const std:
     case ::urdf::Geometry::MESH: {
       const auto& mesh = static_cast<const ::urdf::Mesh&>(*collision.geometry);
       Mesh shape;
-      shape.file = resolveMesh(mesh.filename, doc.file().parent_path()).lexically_normal();
+      shape.file = detail::resolveMeshUri(mesh.filename, doc.file().parent_path()).lexically_normal();
       shape.scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
       std::shared_ptr<const mesh::TriangleMesh> triangles;
       try {

@@ -1,6 +1,7 @@
 // varplan bench: problems x named pipelines x seeds, each run in its own process, every
 // returned path audited by one backend; JSON rows and a Markdown summary.
 #include <unistd.h>
+#include <chrono>
 
 #include <fstream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "varplan/command.h"
 #include "varplan/guarded.h"
 #include "varplan/plugin/errors.h"
+#include "varplan/progress_line.h"
 
 namespace varplan::cli {
 namespace {
@@ -53,6 +55,15 @@ std::vector<std::string> sharedSets(const BenchArguments& args) {
   return sets;
 }
 
+/** "bench: 12/40 done, 3 min 20 s left": the runs so far and the time the rest should take. */
+std::string benchProgress(std::size_t done, std::size_t total,
+                          std::chrono::steady_clock::time_point started) {
+  std::string text = "bench: " + std::to_string(done) + "/" + std::to_string(total) + " done";
+  if (done == 0) return text;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return text + ", " + shortDuration(elapsed / double(done) * double(total - done)) + " left";
+}
+
 int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
   return guarded(err, [&] {
     if (args.list) return listPipelines(out);
@@ -72,6 +83,9 @@ int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
     }
     std::vector<nlohmann::json> rows;
     std::vector<std::string> names;
+    ProgressLine line(err, !args.quiet);
+    const std::size_t total = args.problems.size() * pipelines.size() * std::size_t(args.seeds);
+    const auto started = std::chrono::steady_clock::now();
     for (const std::string& file : args.problems) {
       const std::vector<std::string> shared = sharedSets(args);
       std::vector<std::string> audit_sets = shared;
@@ -84,11 +98,13 @@ int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
           BenchRun run{file, names.back(), pipeline, shared, seed, args.run_timeout, args.trajectory};
           run.sets.insert(run.sets.end(), pipeline.second.begin(), pipeline.second.end());
           run.sets.push_back("seed_planner.rng_seed=" + std::to_string(seed));
+          line.show(benchProgress(rows.size(), total, started) + ": " + run.problem + " " + pipeline.first +
+                    " seed " + std::to_string(seed));
           rows.push_back(runInChild(run, self, scratch, auditor));
           if (rows_file) rows_file << rows.back().dump() << '\n' << std::flush;
           if (!args.quiet) {
-            err << "bench: " << run.problem << " " << pipeline.first << " seed " << seed << ": "
-                << rows.back()["status"].get<std::string>() << '\n';
+            line.message("bench: " + run.problem + " " + pipeline.first + " seed " + std::to_string(seed) +
+                         ": " + rows.back()["status"].get<std::string>());
           }
         }
       }

@@ -22,5 +22,6 @@ Command addImportMoveItCommand(CLI::App& app);
 Command addCompareBackendsCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addGoalPoseCommand(CLI::App& app);
+Command addViewCommand(CLI::App& app);
 
 }  // namespace varplan::cli

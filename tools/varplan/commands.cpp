@@ -7,10 +7,14 @@ namespace varplan::cli {
 int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"varplan: variational path planning for robot arms"};
   app.require_subcommand(1);
-  const std::vector<Command> commands{
-      addPlanCommand(app),         addCheckCommand(app),           addPluginsCommand(app),
-      addImportMoveItCommand(app), addCompareBackendsCommand(app), addBenchCommand(app),
-      addGoalPoseCommand(app)};
+  const std::vector<Command> commands{addPlanCommand(app),
+                                      addCheckCommand(app),
+                                      addPluginsCommand(app),
+                                      addImportMoveItCommand(app),
+                                      addCompareBackendsCommand(app),
+                                      addBenchCommand(app),
+                                      addGoalPoseCommand(app),
+                                      addViewCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -10,6 +10,7 @@
 #include "varplan/pipeline/inverse_kinematics.h"
 #include "varplan/plugin/errors.h"
 #include "varplan/plugin/path_utils.h"
+#include "varplan/result_json.h"
 
 namespace varplan::cli {
 namespace {
@@ -60,18 +61,7 @@ PathAudit auditPath(const Problem& problem, const Scene& scene, const Path& raw)
 }
 
 Path readResultPath(const std::string& file, const std::string& option) {
-  std::string text;
-  try {
-    text = detail::readInputText(file);
-  } catch (const InputError& error) {
-    throw InputError(option + " " + error.where(), error.message());
-  }
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& error) {
-    throw InputError(option + " " + file, std::string("not valid JSON: ") + error.what());
-  }
+  const nlohmann::json document = readResultDocument(file, option);
   if (!document.contains("path") || !document["path"].is_array() || document["path"].empty()) {
     throw InputError(option + " " + file, "no non-empty 'path' list");
   }

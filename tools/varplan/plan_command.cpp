@@ -5,9 +5,9 @@
 
 #include "varplan/cli_support.h"
 #include "varplan/command.h"
-#include "varplan/pipeline/multi_start.h"
+#include "varplan/plan_document.h"
 #include "varplan/plugin/errors.h"
-#include "varplan/plugin/path_utils.h"
+#include "varplan/progress_line.h"
 #include "varplan/result_json.h"
 #include "varplan/svg_writer.h"
 
@@ -55,42 +55,6 @@ void emit(const nlohmann::json& document, const std::string& json_path, std::ost
   }
 }
 
-constexpr std::size_t kMaxOutputPoints = 1000000;  // --max-step may not ask for more
-
-/** The path densified for --max-step; refuses, before allocating, a step that would make
- *  more than kMaxOutputPoints points. */
-Path densifiedForOutput(const Path& path, double max_step) {
-  std::size_t points = 1;
-  for (std::size_t k = 1; k < path.size(); ++k) {
-    const double largest = (path[k] - path[k - 1]).cwiseAbs().maxCoeff();
-    points += static_cast<std::size_t>(std::min(1e18, std::max(1.0, std::ceil(largest / max_step))));
-    if (points > kMaxOutputPoints) {
-      throw InputError("--max-step " + std::to_string(max_step),
-                       "the path would have more than " + std::to_string(kMaxOutputPoints) + " points");
-    }
-  }
-  return densifyPath(path, max_step);
-}
-
-/** Several seeds on a thread pool; the best run is the result. */
-PlanResult planSeveral(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options,
-                       double max_step, nlohmann::json& document) {
-  if (options.progress)
-    options.progress("multi-start: " + std::to_string(problem.multi_start.seeds) + " seeds");
-  MultiStartResult runs = planMultiStart(problem, registry, options);
-  if (max_step > 0.0) {
-    for (StartRun& run : runs.runs) {
-      if (!run.result.path.empty()) run.result.path = densifiedForOutput(run.result.path, max_step);
-    }
-  }
-  document = multiStartJson(problem, runs);
-  if (options.progress) {
-    options.progress("multi-start: " + std::to_string(runs.topologies) + " topologies in " +
-                     std::to_string(runs.wall_s) + " s on " + std::to_string(runs.threads) + " threads");
-  }
-  return runs.runs.at(runs.best >= 0 ? std::size_t(runs.best) : 0).result;
-}
-
 /** --svg, --profile and --history: what needs the scene again. */
 void addDiagnostics(const PlanArguments& args, const Problem& problem, const PluginRegistry& registry,
                     const PlanResult& result, const std::vector<Path>& history, nlohmann::json& document) {
@@ -110,32 +74,22 @@ void addDiagnostics(const PlanArguments& args, const Problem& problem, const Plu
 }
 
 int planAndReport(const PlanArguments& args, std::ostream& out, std::ostream& err) {
-  if (!(args.max_step >= 0.0 && std::isfinite(args.max_step)))  // 0: not given
-    throw InputError("--max-step", "must be a positive number");
   const PluginRegistry registry = loadRegistry();
   const Problem problem = loadProblem(args.problem, args.sets);
   PlanOptions options;
   options.trajectory = args.trajectory;
-  if (!args.quiet)
-    options.progress = [&err](const std::string& message) { err << "varplan: " << message << '\n'; };
+  ProgressLine line(err, !args.quiet);
+  if (!args.quiet) options.progress = [&line](const std::string& text) { line.message("varplan: " + text); };
+  if (line.active()) options.status = [&line](const std::string& text) { line.show("varplan: " + text); };
   std::vector<Path> history;
   if (args.history) options.on_iterate = [&history](int, const Path& path) { history.push_back(path); };
-  nlohmann::json document;
-  PlanResult result;
-  if (problem.multi_start.seeds > 1) {
-    result = planSeveral(problem, registry, options, args.max_step, document);
-  } else {
-    result = plan(problem, registry, options);
-    if (args.max_step > 0.0 && !result.path.empty())
-      result.path = densifiedForOutput(result.path, args.max_step);
-    document = resultJson(problem, result);
-  }
-  addDiagnostics(args, problem, registry, result, history, document);
-  emit(document, args.json, out);
-  if (!args.quiet) {
-    err << "varplan: " << toString(result.status) << (result.message.empty() ? "" : ": " + result.message)
-        << '\n';
-  }
+  PlannedDocument planned = planDocument(problem, registry, options, args.max_step);
+  const PlanResult& result = planned.result;
+  addDiagnostics(args, problem, registry, result, history, planned.document);
+  emit(planned.document, args.json, out);
+  if (!args.quiet)
+    line.message("varplan: " + toString(result.status) +
+                 (result.message.empty() ? "" : ": " + result.message));
   return exitCode(result.status);
 }
 

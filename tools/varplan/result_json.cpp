@@ -3,6 +3,9 @@
 #include <cmath>
 #include <optional>
 
+#include "varplan/kit/loading/input_file.h"
+#include "varplan/plugin/errors.h"
+
 namespace varplan::cli {
 namespace {
 
@@ -108,6 +111,7 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
   out["status"] = toString(result.status);
   out["problem"] = problem.file.string();
   out["dof"] = result.dof;
+  out["joint_names"] = result.joint_names;
   out["angle_unit"] = problem.angle_unit == AngleUnit::Degrees ? "deg" : "rad";
   out["plugins"] = {{"robot", result.plugins.robot},
                     {"collision", result.plugins.collision},
@@ -134,6 +138,7 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result) {
     optimized["converged"] = result.optimized.converged;
     optimized["stopped_by"] = result.optimized.stopped_by;
     optimized["returned_seed"] = result.optimized.returned_seed;
+    if (!result.optimized.detail.empty()) optimized["detail"] = result.optimized.detail;
     if (result.optimized.rounds > 0) {
       optimized["rounds"] = result.optimized.rounds;
       optimized["margin"] = result.optimized.margin;
@@ -192,6 +197,20 @@ nlohmann::json multiStartJson(const Problem& problem, const MultiStartResult& re
   }
   out["alternatives"] = alternatives;
   return out;
+}
+
+nlohmann::json readResultDocument(const std::string& file, const std::string& option) {
+  std::string text;
+  try {
+    text = detail::readInputText(file);
+  } catch (const InputError& error) {
+    throw InputError(option + " " + error.where(), error.message());
+  }
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(option + " " + file, std::string("not valid JSON: ") + error.what());
+  }
 }
 
 }  // namespace varplan::cli

@@ -17,6 +17,9 @@ nlohmann::json resultJson(const Problem& problem, const PlanResult& result);
  *  best path of every other topology) and `multi_start` (every run, in seed order). */
 nlohmann::json multiStartJson(const Problem& problem, const MultiStartResult& result);
 
+/** \brief A result document read from a file (InputError naming `option` and the file). */
+nlohmann::json readResultDocument(const std::string& file, const std::string& option);
+
 /** \brief The document for a run that failed before or outside planning. */
 nlohmann::json failureJson(const std::string& problem_file, PlanStatus status, const std::string& error);
 

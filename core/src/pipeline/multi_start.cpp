@@ -88,7 +88,11 @@ void runOnPool(const std::vector<Problem>& problems, const PluginRegistry& regis
         if (!failure) failure = std::current_exception();
         budget.cancel();
       }
-      ++finished;
+      const std::size_t done = ++finished;
+      if (options.status) {
+        options.status("multi-start: " + std::to_string(done) + "/" + std::to_string(problems.size()) +
+                       " runs done");
+      }
     }
   };
   std::vector<std::thread> pool;

@@ -1,6 +1,7 @@
 // The optimisation stages of the pipeline: the relaxation from a certified seed, and the
 // smooth penalty from a guess that may collide.
 #include <chrono>
+#include <cstdio>
 
 #include "pipeline_internal.h"
 #include "varplan/pipeline/variational.h"
@@ -36,8 +37,10 @@ BvpOptions relaxationOptions(const Problem& problem, const PlanOptions& options)
   bvp.max_iterations = problem.variational.max_iterations;
   bvp.tolerance = problem.variational.tolerance;
   bvp.termination = Termination(0.0, options.cancel);
-  if (options.on_iterate) {
+  if (options.on_iterate || options.status) {
     bvp.on_iterate = [&options](int iteration, const Eigen::MatrixXd& Z) {
+      if (options.status) options.status("optimiser: iteration " + std::to_string(iteration));
+      if (!options.on_iterate) return;
       Path path;
       for (Eigen::Index k = 0; k < Z.cols(); ++k) path.push_back(Z.col(k).head(Z.rows() / 2));
       options.on_iterate(iteration, path);
@@ -55,6 +58,42 @@ const char* whySeedReturned(bool moved, bool certified) {
   if (!moved) return "the optimiser accepted no iterate";
   if (!certified) return "the optimised path failed certification";
   return "the optimised path is longer and closer to obstacles than the seed";
+}
+
+/** Why the relaxation stopped, in words. */
+const char* plainStop(BvpStop stop) {
+  switch (stop) {
+    case BvpStop::Converged: return "converged";
+    case BvpStop::MaxIterations: return "the iteration limit";
+    case BvpStop::TimeLimit: return "the time limit";
+    case BvpStop::NoProgress: return "no further improvement";
+    case BvpStop::Cancelled: return "cancelled";
+    case BvpStop::NumericalFailure: return "the solver could take no further step";
+  }
+  return "unknown";
+}
+
+/** A length for a sentence: four significant digits. */
+std::string lengthText(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+/** What the stages did to the path, in words: "optimised: 939 -> 402 -> 271 deg in 42
+ *  iterations; stopped: no further improvement" (seed, shortened, returned lengths). */
+std::string plainOutcome(const Problem& problem, const PlanResult& result, BvpStop stop) {
+  std::string lengths = lengthText(result.seed->path_length);
+  if (result.shortened) lengths += " -> " + lengthText(result.shortened->path_length);
+  const std::string unit = problem.angle_unit == AngleUnit::Degrees ? " deg" : " rad";
+  const int n = result.optimized.iterations;
+  const std::string iterations = std::to_string(n) + (n == 1 ? " iteration" : " iterations");
+  if (result.optimized.returned_seed) {
+    return "kept the " + std::string(result.shortened ? "shortened " : "") + "seed: " + lengths + unit +
+           "; " + iterations + ", stopped: " + plainStop(stop);
+  }
+  return "optimised: " + lengths + " -> " + lengthText(result.optimized.path.path_length) + unit + " in " +
+         iterations + "; stopped: " + plainStop(stop);
 }
 
 }  // namespace
@@ -86,12 +125,10 @@ void optimizeStage(const Problem& problem, const PluginRegistry& registry, const
   }
   optimized.returned_seed = !improved;
   result.path = toProblemPath(problem, *scene.robot, improved ? outcome.path : seed_path);
-  result.status = PlanStatus::Success;  // the seed was certified before the optimiser ran
-  if (!outcome.solver.message.empty()) result.message = "optimiser: " + outcome.solver.message;
-  if (!improved) {
-    result.message += std::string(result.message.empty() ? "" : "; ") + whySeedReturned(moved, certified) +
-                      (result.shortened ? "; the shortened seed is returned" : "; the seed is returned");
-  }
+  result.status = PlanStatus::Success;        // the seed was certified before the optimiser ran
+  optimized.detail = outcome.solver.message;  // the solver's own words and codes: the JSON keeps them
+  result.message = plainOutcome(problem, result, outcome.solver.stopped_by);
+  if (!improved) result.message += std::string(" (") + whySeedReturned(moved, certified) + ")";
   report(options, "optimiser: " + std::to_string(optimized.iterations) + " iterations, stopped by " +
                       optimized.stopped_by + ", length " + formatDouble(optimized.path.path_length));
 }

@@ -42,10 +42,10 @@ ResolvedPlugins resolveStage(const Problem& problem, const PluginRegistry& regis
   return resolved;
 }
 
-/** Robot and backend built; weights and both ends checked (InputError when wrong). */
-Scene sceneStage(const Problem& problem, const PluginRegistry& registry, PlanResult& result) {
-  Scene scene = buildScene(problem, registry);
+/** Weights and both ends checked against the scene (InputError when wrong). */
+void sceneStage(const Problem& problem, const Scene& scene, PlanResult& result) {
   result.dof = scene.robot->dof();
+  result.joint_names = scene.robot->jointNames();
   if (!problem.variational.weights.empty() &&
       static_cast<int>(problem.variational.weights.size()) != result.dof) {
     throw InputError(locate(problem, "variational.weights"),
@@ -59,7 +59,6 @@ Scene sceneStage(const Problem& problem, const PluginRegistry& registry, PlanRes
   const CheckReport check = checkEndpoints(problem, scene);
   if (!check.ok())
     throw InputError(locate(problem, check.failedKey()), check.problemDescription(*scene.backend));
-  return scene;
 }
 
 /** Runs the seed planner; false (status no_seed) when it found nothing. */
@@ -74,6 +73,11 @@ bool seedStage(const Problem& problem, const PluginRegistry& registry, const Res
                              resolved.seed_parameters,
                              problem.rng_seed,
                              termination};
+  if (options.status) {
+    request.on_progress = [&options](std::size_t milestones) {
+      options.status("seed: " + std::to_string(milestones) + " milestones");
+    };
+  }
   request.accept_colliding_guess =
       problem.variational.potential == PotentialKind::Smooth && optimizes(problem);
   progress(options, "seed: running " + problem.plugins.seed);
@@ -165,10 +169,16 @@ void detail::reportClearance(const Problem& problem, const Scene& scene, PlanRes
 
 PlanResult plan(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options) {
   if (problem.goal_pose) return detail::planToPose(problem, registry, options);
+  return plan(problem, registry, buildScene(problem, registry), options);
+}
+
+PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Scene& scene,
+                const PlanOptions& options) {
+  if (problem.goal_pose) return detail::planToPose(problem, registry, options);
   PlanResult result;
   result.goal = problem.goal;
   const ResolvedPlugins resolved = resolveStage(problem, registry, options, result);
-  const Scene scene = sceneStage(problem, registry, result);
+  sceneStage(problem, scene, result);
   Path seed;
   if (!seedStage(problem, registry, resolved, scene, options, result, seed)) return result;
   const bool within_limits = withinLimits(*scene.robot, seed);

@@ -46,6 +46,7 @@ PlanResult noGoal(const Problem& problem, const Scene& scene, const GoalSearch& 
   PlanResult result;
   result.status = PlanStatus::NoGoal;
   result.dof = scene.robot->dof();
+  result.joint_names = scene.robot->jointNames();
   result.plugins = problem.plugins;
   result.plugins.robot = scene.robot_plugin;
   result.plugins.collision = scene.collision_plugin;

@@ -183,9 +183,21 @@ void requireInputFile(const detail::Fields& doc, const std::string& key, const f
   }
 }
 
+/** A map given where a file is expected (problems built in code): the document as YAML text. */
+std::string inlineDocument(const detail::Fields& doc, const std::string& key) {
+  YAML::Emitter out;
+  out << doc.node(key);
+  return out.c_str();
+}
+
 void readRobotOptions(const detail::Fields& doc, const fs::path& folder, Problem& problem) {
-  problem.robot.file = relativeTo(folder, doc.string("robot"));
-  requireInputFile(doc, "robot", problem.robot.file, "robot file");
+  if (doc.has("robot") && doc.node("robot").IsMap()) {  // the robot document itself (a planar chain)
+    problem.robot.file = doc.where("robot") + " (robot)";
+    problem.robot.text = inlineDocument(doc, "robot");
+  } else {
+    problem.robot.file = relativeTo(folder, doc.string("robot"));
+    requireInputFile(doc, "robot", problem.robot.file, "robot file");
+  }
   if (doc.has("srdf")) {
     problem.robot.srdf = relativeTo(folder, doc.string("srdf"));
     requireInputFile(doc, "srdf", problem.robot.srdf, "SRDF file");
@@ -290,12 +302,15 @@ std::string Problem::where(const std::string& dotted_path) const {
   return it == key_locations.end() ? file.string() : it->second;
 }
 
-Problem loadProblem(const fs::path& file, const std::vector<std::string>& overrides) {
-  YAML::Node root = detail::loadYamlFile(file);
+namespace {
+
+/** The problem a parsed document describes; `name` names it in errors, relative paths are
+ *  taken from `folder`. */
+Problem problemFromYaml(YAML::Node root, const fs::path& folder, const std::string& name,
+                        const std::vector<std::string>& overrides) {
   Problem problem;
-  problem.file = file;
-  SourceLocator locator(file.string());
-  if (!root.IsMap()) throw InputError(file.string(), "a problem file must be a map of keys");
+  SourceLocator locator(name);
+  if (!root.IsMap()) throw InputError(name, "a problem file must be a map of keys");
   for (const std::string& argument : overrides) {
     applyOverride(root, argument);
     locator.addOverride(parseOverride(argument).first, argument);
@@ -307,11 +322,14 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
     doc.fail("format_version", "unsupported version " + std::to_string(version) +
                                    " (this varplan reads version " + std::to_string(kFormatVersion) + ")");
   }
-  const fs::path folder = file.parent_path();
   readRobotOptions(doc, folder, problem);
-  problem.world_file = relativeTo(folder, doc.string("world"));
-  requireInputFile(doc, "world", problem.world_file, "world file");
-  problem.world = loadWorld(problem.world_file);
+  if (doc.has("world") && doc.node("world").IsMap()) {  // the world document itself
+    problem.world = worldFromYaml(doc.node("world"), folder, doc.where("world") + " (world)");
+  } else {
+    problem.world_file = relativeTo(folder, doc.string("world"));
+    requireInputFile(doc, "world", problem.world_file, "world file");
+    problem.world = loadWorld(problem.world_file);
+  }
 
   readEnds(doc, problem);
 
@@ -337,6 +355,20 @@ Problem loadProblem(const fs::path& file, const std::vector<std::string>& overri
   for (const char* section : {"variational", "goal_pose", "trajectory"})
     recordLocations(doc, section, problem);
   return problem;
+}
+
+}  // namespace
+
+Problem loadProblem(const fs::path& file, const std::vector<std::string>& overrides) {
+  Problem problem = problemFromYaml(detail::loadYamlFile(file), file.parent_path(), file.string(), overrides);
+  problem.file = file;
+  return problem;
+}
+
+Problem loadProblemText(const std::string& text, const fs::path& folder, const std::string& name,
+                        const std::vector<std::string>& overrides) {
+  return problemFromYaml(detail::loadYamlText(detail::checkedText(text, name), name), folder, name,
+                         overrides);
 }
 
 }  // namespace varplan

@@ -7,12 +7,16 @@
 #include "varplan/plugin/errors.h"
 
 namespace varplan {
+namespace fs = std::filesystem;
 using detail::locate;
 
 PluginSelection selectPlugins(const Problem& problem, const PluginRegistry& registry) {
   PluginSelection selected = problem.plugins;
-  if (selected.robot.empty())
-    selected.robot = registry.robotModelForFile(problem.robot.file, locate(problem, "robot"));
+  if (selected.robot.empty()) {
+    // A robot given inline is a YAML document: the plugin that reads .yaml robot files.
+    const fs::path file = problem.robot.text.empty() ? problem.robot.file : fs::path("inline.yaml");
+    selected.robot = registry.robotModelForFile(file, locate(problem, "robot"));
+  }
   if (selected.collision.empty()) {
     selected.collision =
         registry.info(PluginKind::RobotModel, selected.robot, locate(problem, "plugins.robot"))

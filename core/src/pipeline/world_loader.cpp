@@ -123,19 +123,22 @@ void loadSpatialWorld(const detail::Fields& doc, const std::filesystem::path& fo
 
 }  // namespace
 
-World loadWorld(const std::filesystem::path& file) {
-  const YAML::Node root = detail::loadYamlFile(file);
-  const SourceLocator locator(file.string());
+World worldFromYaml(const YAML::Node& root, const std::filesystem::path& folder, const std::string& name) {
+  const SourceLocator locator(name);
   const detail::Fields doc(root, "", locator);
   World world;
   if (root.IsNull()) return world;  // an empty file: no obstacles
   doc.requireMap();
   if (doc.has("objects") || doc.has("frame")) {
-    loadSpatialWorld(doc, file.parent_path(), world, locator);
+    loadSpatialWorld(doc, folder, world, locator);
   } else {
     loadPlanarWorld(doc, world);
   }
   return world;
+}
+
+World loadWorld(const std::filesystem::path& file) {
+  return worldFromYaml(detail::loadYamlFile(file), file.parent_path(), file.string());
 }
 
 }  // namespace varplan

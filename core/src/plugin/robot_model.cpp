@@ -13,4 +13,10 @@ bool RobotModel::withinLimits(const Configuration& q) const {
   return true;
 }
 
+std::vector<std::string> RobotModel::jointNames() const {
+  std::vector<std::string> names;
+  for (int j = 0; j < dof(); ++j) names.push_back(jointName(j));
+  return names;
+}
+
 }  // namespace varplan

@@ -104,6 +104,7 @@ struct OptimizationSummary {
   bool returned_seed = false;  ///< the optimiser accepted no iterate, so the seed is returned
   int rounds = 0;              ///< continuation rounds of the smooth penalty (0: paper potential)
   double margin = 0.0;         ///< the smooth penalty's margin (world units)
+  std::string detail;          ///< the solver's own message (codes such as KINSOL's), if any
 };
 
 /** \brief A run of consecutive points of the returned path closer than the clearance. */
@@ -168,6 +169,7 @@ struct PlanResult {
   std::optional<TrajectoryReport> trajectory;        ///< with PlanOptions::trajectory
   std::optional<GoalPoseReport> goal_pose;           ///< when the problem gives a goal_pose
   std::vector<double> goal;                          ///< the goal planned to, problem units
+  std::vector<std::string> joint_names;              ///< the robot's joints, in path order
 };
 
 struct PlanOptions {
@@ -175,11 +177,19 @@ struct PlanOptions {
   /** Called with each accepted relaxation iterate (iteration, path in internal units). */
   std::function<void(int, const Path&)> on_iterate;
   std::function<void(const std::string&)> progress;  ///< progress messages (the CLI prints them)
+  /** A transient status ("optimiser: iteration 12", "seed: 40000 milestones"), each replacing
+   *  the last (the CLI's progress line on a terminal); multi-start calls it from its threads. */
+  std::function<void(const std::string&)> status;
   bool trajectory = false;  ///< time the returned path (result.trajectory; `varplan plan --trajectory`)
 };
 
 /** \brief Runs the whole pipeline. Throws InputError for invalid input (including a start
  *  or goal in collision); every other outcome is a status in the result. */
 PlanResult plan(const Problem& problem, const PluginRegistry& registry, const PlanOptions& options = {});
+/** \brief plan() with the scene already built (buildScene(problem, registry)), so that many
+ *  queries on one robot and world load them once: only start and goal may differ from the
+ *  problem the scene was built for. A goal_pose problem builds its own scenes. */
+PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Scene& scene,
+                const PlanOptions& options = {});
 
 }  // namespace varplan

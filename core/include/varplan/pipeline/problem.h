@@ -14,6 +14,10 @@
 #include "varplan/plugin/robot_model.h"
 #include "varplan/plugin/types.h"
 
+namespace YAML {
+class Node;
+}
+
 namespace varplan {
 
 inline constexpr int kFormatVersion = 1;
@@ -149,8 +153,17 @@ struct Problem {
  *  line and key (or the --set argument) for anything invalid or unknown. */
 Problem loadProblem(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
+/** \brief A problem given as YAML text (a problem built in code, the Python `varplan.Problem`):
+ *  as loadProblem(), relative paths taken from `folder`, errors naming `name` and the line.
+ *  The result's `file` is empty. */
+Problem loadProblemText(const std::string& text, const std::filesystem::path& folder, const std::string& name,
+                        const std::vector<std::string>& overrides = {});
+
 /** \brief Reads a planar or spatial world file (chosen by its keys). */
 World loadWorld(const std::filesystem::path& file);
+/** \brief A world document already parsed (the problem's `world` given as a map); mesh files
+ *  relative to `folder`, errors naming `name`. */
+World worldFromYaml(const YAML::Node& root, const std::filesystem::path& folder, const std::string& name);
 
 /** \brief The robot-model plugin a robot file needs: "urdf" for .urdf/.xml, else "planar_chain". */
 std::string defaultRobotPlugin(const std::filesystem::path& robot_file);

@@ -71,6 +71,8 @@ class RobotModel {
 
   /** \brief Whether q lies within the joint limits (inclusive). */
   bool withinLimits(const Configuration& q) const;
+  /** \brief jointName() of every joint, in configuration order. */
+  std::vector<std::string> jointNames() const;
 };
 
 }  // namespace varplan

@@ -3,6 +3,7 @@
  * \brief The seed-planner interface: a feasible path from start to goal.
  */
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "varplan/plugin/parameters.h"
@@ -38,6 +39,8 @@ struct SeedPlannerRequest {
   /** The optimiser can start from a colliding guess (variational.potential: smooth):
    *  planners that build a guess rather than search (straight_line) may then return it. */
   bool accept_colliding_guess = false;
+  /** If set, called now and then with the milestones so far (a terminal's progress line). */
+  std::function<void(std::size_t milestones)> on_progress{};
 };
 
 struct SeedResult {
