@@ -44,6 +44,12 @@ add_test(NAME cli.bench_survives_aborting_and_hanging_runs
 set_tests_properties(cli.bench_survives_aborting_and_hanging_runs PROPERTIES TIMEOUT 120)
 # The audit backend differs from the planning one, and the formatters over bench rows run.
 add_test(NAME cli.bench_audit_backend COMMAND sh -c "$<TARGET_FILE:varplan> bench ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml --seeds 1 --quiet --pipelines sbl --backend planar_polygon --audit-backend fcl --rows ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl > /dev/null && grep '\"audit_backend\":\"fcl\"' ${CMAKE_CURRENT_BINARY_DIR}/audit_rows.jsonl | grep -q '\"status\":\"success\"'")
+# --shard and --merge: the shards' rows are the whole run's, each run once (docs/scale-out.md).
+add_test(NAME cli.bench_shards_merge
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_shards_test.py $<TARGET_FILE:varplan>
+          ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml
+          ${PROJECT_SOURCE_DIR}/problems/planar/two_link_one_obstacle.yaml)
+set_tests_properties(cli.bench_shards_merge PROPERTIES TIMEOUT 300)
 set(thread_test_sources core/multi_start_test.cpp core/plugin_registry_test.cpp)
 if(VARPLAN_SANITIZE_THREAD)
   add_executable(varplan_thread_tests ${thread_test_sources})

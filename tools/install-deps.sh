@@ -13,6 +13,7 @@ packages=(
   libompl-dev libboost-dev
   clang-16 libclang-rt-16-dev  # the fuzz build: libFuzzer's runtime is only a recommendation of clang-16
   pybind11-dev python3-dev python3-numpy  # the Python package (docs/python.md)
+  python3-distributed  # python3 -m varplan.bench on a Dask cluster (docs/scale-out.md)
   chromium  # the viewer's browser test (docs/viewer.md)
 )
 # The viewer's bundle needs node and npm: Debian's, unless the machine has its own already

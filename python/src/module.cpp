@@ -6,6 +6,7 @@
 #include "planner_session.h"
 #include "queries.h"
 #include "varplan/plugin/errors.h"
+#include "varplan/plugin/plugin_registry.h"
 
 namespace py = pybind11;
 using varplan::python::ProblemSource;
@@ -74,6 +75,11 @@ void addQueries(py::module_& m) {
            const std::vector<std::string>& sets, const std::string& result, const std::string& output) {
           withoutGil([&] { varplan::python::writeView(source(file, text, folder, sets), result, output); });
         });
+  m.def("cli_path", [] {  // the varplan executable installed with this module's core library
+    return (varplan::PluginRegistry::coreLibraryDirectory() / VARPLAN_CLI_FROM_LIBDIR)
+        .lexically_normal()
+        .string();
+  });
   m.def("plugins", [] { return withoutGil([] { return varplan::python::pluginsJson(); }); });
 }
 

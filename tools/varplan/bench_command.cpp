@@ -3,7 +3,9 @@
 #include <unistd.h>
 #include <chrono>
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <memory>
 
 #include "varplan/bench.h"
@@ -35,7 +37,10 @@ struct BenchArguments {
   std::string summary;
   bool list = false;
   bool quiet = false;
-  bool trajectory = false;  ///< every run times its path (rows: motion_time_s)
+  bool trajectory = false;         ///< every run times its path (rows: motion_time_s)
+  std::string shard;               ///< "K/N": only the runs of shard K of N (docs/scale-out.md)
+  std::vector<std::string> merge;  ///< rows files merged into one summary instead of running
+  bool count = false;              ///< print the number of runs and run nothing
 };
 
 int listPipelines(std::ostream& out) {
@@ -64,55 +69,160 @@ std::string benchProgress(std::size_t done, std::size_t total,
   return text + ", " + shortDuration(elapsed / double(done) * double(total - done)) + " left";
 }
 
+/** `--shard K/N`: the runs whose index (problem-major, then pipeline, then seed, from 0) is
+ *  K - 1 modulo N. */
+struct Shard {
+  std::size_t index = 0;
+  std::size_t count = 1;
+  bool has(std::size_t run) const { return run % count == index; }
+};
+
+Shard parseShard(const std::string& text) {
+  const std::string where = "--shard " + text;
+  if (text.empty()) return {};
+  const auto slash = text.find('/');
+  std::size_t k = 0, n = 0, used_k = 0, used_n = 0;
+  try {
+    k = std::stoul(text.substr(0, slash), &used_k);
+    n = slash == std::string::npos ? 0 : std::stoul(text.substr(slash + 1), &used_n);
+  } catch (const std::exception&) {
+    throw InputError(where, "expected K/N with 1 <= K <= N");
+  }
+  if (slash == std::string::npos || used_k != slash || used_n != text.size() - slash - 1 || k < 1 || k > n ||
+      n > 1000000)
+    throw InputError(where, "expected K/N with 1 <= K <= N <= 1000000");
+  return {k - 1, n};
+}
+
+/** What every run of one bench shares, and the rows so far. */
+struct BenchSession {
+  const BenchArguments& args;
+  std::vector<Pipeline> pipelines;
+  Shard shard;
+  PluginRegistry registry = loadRegistry();
+  fs::path self = fs::read_symlink("/proc/self/exe");
+  fs::path scratch = fs::temp_directory_path() / ("varplan-bench-" + std::to_string(getpid()));
+  std::string host{};
+  std::ofstream rows_file{};
+  std::vector<nlohmann::json> rows{};
+  std::size_t total = 0;  ///< runs in this shard
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+};
+
+std::string hostName() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string();
+}
+
+/** Every run of one problem that the shard holds; the problem's auditor is built only then. */
+void benchProblem(BenchSession& s, std::size_t p, ProgressLine& line) {
+  const std::string& file = s.args.problems[p];
+  const std::size_t per_problem = s.pipelines.size() * std::size_t(s.args.seeds);
+  bool any = false;
+  for (std::size_t k = 0; k < per_problem && !any; ++k) any = s.shard.has(p * per_problem + k);
+  if (!any) return;
+  const std::vector<std::string> shared = sharedSets(s.args);
+  std::vector<std::string> audit_sets = shared;
+  if (!s.args.audit_backend.empty()) audit_sets.push_back("plugins.collision=" + s.args.audit_backend);
+  const Problem audit_problem = loadProblem(file, audit_sets);
+  const Auditor auditor{audit_problem, buildScene(audit_problem, s.registry)};
+  const std::string name = fs::path(file).stem().string();
+  for (std::size_t q = 0; q < s.pipelines.size(); ++q) {
+    for (int seed = 1; seed <= s.args.seeds; ++seed) {
+      const std::size_t index = p * per_problem + q * std::size_t(s.args.seeds) + std::size_t(seed - 1);
+      if (!s.shard.has(index)) continue;
+      const Pipeline& pipeline = s.pipelines[q];
+      BenchRun run{file, name, pipeline, shared, seed, s.args.run_timeout, s.args.trajectory};
+      run.sets.insert(run.sets.end(), pipeline.second.begin(), pipeline.second.end());
+      run.sets.push_back("seed_planner.rng_seed=" + std::to_string(seed));
+      const std::string label = name + " " + pipeline.first + " seed " + std::to_string(seed);
+      line.show(benchProgress(s.rows.size(), s.total, s.started) + ": " + label);
+      nlohmann::json row = runInChild(run, s.self, s.scratch, auditor);
+      row["run"] = index;
+      row["host"] = s.host;
+      if (s.rows_file) s.rows_file << row.dump() << '\n' << std::flush;
+      if (!s.args.quiet) line.message("bench: " + label + ": " + row["status"].get<std::string>());
+      s.rows.push_back(std::move(row));
+    }
+  }
+}
+
+std::vector<std::string> problemNames(const std::vector<std::string>& files) {
+  std::vector<std::string> names;
+  for (const std::string& file : files) names.push_back(fs::path(file).stem().string());
+  return names;
+}
+
+void writeSummary(const BenchArguments& args, const std::string& summary, std::ostream& out) {
+  if (!args.summary.empty()) writeFile(args.summary, summary, "--summary");
+  out << summary;
+}
+
+/** `--merge`: rows of several shards (or runs) as one bench's: in run order, each run once. */
+int mergeRows(const BenchArguments& args, std::ostream& out) {
+  std::map<std::size_t, nlohmann::json> by_run;
+  for (const std::string& file : args.merge) {
+    std::ifstream in(file);
+    if (!in) throw InputError("--merge " + file, "cannot read the file");
+    int line_number = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++line_number;
+      if (line.empty()) continue;
+      const std::string where = file + ":" + std::to_string(line_number);
+      nlohmann::json row = nlohmann::json::parse(line, nullptr, false);
+      if (row.is_discarded() || !row.is_object() || !row.contains("run") ||
+          !row["run"].is_number_unsigned() || !row.contains("problem") || !row.contains("pipeline"))
+        throw InputError(where, "not a row of varplan bench (JSON with run, problem, pipeline)");
+      const std::size_t run = row["run"].get<std::size_t>();
+      if (!by_run.emplace(run, std::move(row)).second)
+        throw InputError(where, "run " + std::to_string(run) + " appears twice in the merged rows");
+    }
+  }
+  std::vector<nlohmann::json> rows{};
+  std::vector<std::string> names;
+  std::vector<Pipeline> pipelines;
+  for (auto& [run, row] : by_run) {
+    const std::string name = row["problem"].get<std::string>(), pipeline = row["pipeline"].get<std::string>();
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    if (std::none_of(pipelines.begin(), pipelines.end(),
+                     [&](const Pipeline& p) { return p.first == pipeline; }))
+      pipelines.push_back({pipeline, {}});
+    rows.push_back(std::move(row));
+  }
+  if (!args.rows.empty()) {
+    std::string text;
+    for (const nlohmann::json& row : rows) text += row.dump() + "\n";
+    writeFile(args.rows, text, "--rows");
+  }
+  writeSummary(args, benchSummary(rows, names, pipelines), out);
+  return 0;
+}
+
 int runBench(const BenchArguments& args, std::ostream& out, std::ostream& err) {
   return guarded(err, [&] {
     if (args.list) return listPipelines(out);
+    if (!args.merge.empty()) return mergeRows(args, out);
     if (args.problems.empty()) throw InputError("bench", "no problem files given");
     // Custom pipelines alone replace the default list: a user naming them wants just those.
     const std::string builtin =
         args.pipelines.empty() && args.custom.empty() ? kDefaultPipelines : args.pipelines;
-    const std::vector<Pipeline> pipelines = selectPipelines(builtin, args.custom);
-    const PluginRegistry registry = loadRegistry();
-    const fs::path self = fs::read_symlink("/proc/self/exe");
-    const fs::path scratch = fs::temp_directory_path() / ("varplan-bench-" + std::to_string(getpid()));
-    fs::create_directories(scratch);
-    std::ofstream rows_file;
+    BenchSession s{args, selectPipelines(builtin, args.custom), parseShard(args.shard)};
+    const std::size_t all = args.problems.size() * s.pipelines.size() * std::size_t(args.seeds);
+    if (args.count) {
+      out << all << '\n';
+      return 0;
+    }
+    s.host = hostName();
+    fs::create_directories(s.scratch);
     if (!args.rows.empty()) {
-      rows_file.open(args.rows);
-      if (!rows_file) throw InputError("--rows " + args.rows, "cannot write the file");
+      s.rows_file.open(args.rows);
+      if (!s.rows_file) throw InputError("--rows " + args.rows, "cannot write the file");
     }
-    std::vector<nlohmann::json> rows;
-    std::vector<std::string> names;
+    for (std::size_t k = 0; k < all; ++k) s.total += s.shard.has(k) ? 1 : 0;
     ProgressLine line(err, !args.quiet);
-    const std::size_t total = args.problems.size() * pipelines.size() * std::size_t(args.seeds);
-    const auto started = std::chrono::steady_clock::now();
-    for (const std::string& file : args.problems) {
-      const std::vector<std::string> shared = sharedSets(args);
-      std::vector<std::string> audit_sets = shared;
-      if (!args.audit_backend.empty()) audit_sets.push_back("plugins.collision=" + args.audit_backend);
-      const Problem audit_problem = loadProblem(file, audit_sets);
-      const Auditor auditor{audit_problem, buildScene(audit_problem, registry)};
-      names.push_back(fs::path(file).stem().string());
-      for (const Pipeline& pipeline : pipelines) {
-        for (int seed = 1; seed <= args.seeds; ++seed) {
-          BenchRun run{file, names.back(), pipeline, shared, seed, args.run_timeout, args.trajectory};
-          run.sets.insert(run.sets.end(), pipeline.second.begin(), pipeline.second.end());
-          run.sets.push_back("seed_planner.rng_seed=" + std::to_string(seed));
-          line.show(benchProgress(rows.size(), total, started) + ": " + run.problem + " " + pipeline.first +
-                    " seed " + std::to_string(seed));
-          rows.push_back(runInChild(run, self, scratch, auditor));
-          if (rows_file) rows_file << rows.back().dump() << '\n' << std::flush;
-          if (!args.quiet) {
-            line.message("bench: " + run.problem + " " + pipeline.first + " seed " + std::to_string(seed) +
-                         ": " + rows.back()["status"].get<std::string>());
-          }
-        }
-      }
-    }
-    fs::remove_all(scratch);
-    const std::string summary = benchSummary(rows, names, pipelines);
-    if (!args.summary.empty()) writeFile(args.summary, summary, "--summary");
-    out << summary;
+    for (std::size_t p = 0; p < args.problems.size(); ++p) benchProblem(s, p, line);
+    fs::remove_all(s.scratch);
+    writeSummary(args, benchSummary(s.rows, problemNames(args.problems), s.pipelines), out);
     return 0;
   });
 }
@@ -143,6 +253,12 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--rows", args->rows, "write one JSON line per run here");
   cmd->add_option("--summary", args->summary, "also write the Markdown summary here");
   cmd->add_flag("--list", args->list, "list the built-in pipelines");
+  cmd->add_option(
+      "--shard", args->shard,
+      "K/N: run only the runs whose index is K-1 modulo N (job arrays; rows keep the index as run)");
+  cmd->add_flag("--count", args->count, "print how many runs the arguments make, and run nothing");
+  cmd->add_option("--merge", args->merge, "merge these rows files (of shards) into one summary; runs nothing")
+      ->take_all();
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
   cmd->add_flag(
       "--trajectory", args->trajectory,

@@ -1,6 +1,4 @@
 // The viewer page: the template and bundle installed with the core library, the data inlined.
-#include <dlfcn.h>
-
 #include <filesystem>
 #include <stdexcept>
 
@@ -15,12 +13,10 @@ namespace {
 
 /** share/varplan/viewer beside the core library's folder, in the build tree and the prefix. */
 fs::path viewerDirectory() {
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&PluginRegistry::defaultSearchPath), &info) == 0 || !info.dli_fname)
+  const fs::path core = PluginRegistry::coreLibraryDirectory();
+  if (core.empty())
     throw std::runtime_error("cannot locate the core library, beside which the viewer is installed");
-  std::error_code error;
-  const fs::path library = fs::weakly_canonical(fs::absolute(fs::path(info.dli_fname)), error);
-  return (library.parent_path() / VARPLAN_VIEWER_FROM_LIBDIR).lexically_normal();
+  return (core / VARPLAN_VIEWER_FROM_LIBDIR).lexically_normal();
 }
 
 std::string viewerFile(const char* name) {

@@ -38,14 +38,18 @@ std::vector<fs::path> PluginRegistry::defaultSearchPath() {
       if (!entry.empty()) directories.emplace_back(entry);
     }
   }
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&PluginRegistry::defaultSearchPath), &info) != 0 &&
-      info.dli_fname != nullptr) {
-    std::error_code error;
-    const fs::path library = fs::weakly_canonical(fs::absolute(fs::path(info.dli_fname)), error);
-    directories.push_back(library.parent_path() / "varplan" / "plugins");
-  }
+  const fs::path core = coreLibraryDirectory();
+  if (!core.empty()) directories.push_back(core / "varplan" / "plugins");
   return directories;
+}
+
+fs::path PluginRegistry::coreLibraryDirectory() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&PluginRegistry::coreLibraryDirectory), &info) == 0 ||
+      info.dli_fname == nullptr)
+    return {};
+  std::error_code error;
+  return fs::weakly_canonical(fs::absolute(fs::path(info.dli_fname)), error).parent_path();
 }
 
 namespace {

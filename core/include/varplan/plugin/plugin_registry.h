@@ -93,6 +93,10 @@ class PluginRegistry : public PluginRegistrar {
   /** \brief The directories searched by default: each entry of VARPLAN_PLUGIN_PATH
    *  (colon-separated), then lib/varplan/plugins beside the core library. */
   static std::vector<std::filesystem::path> defaultSearchPath();
+  /** \brief The folder of the core library itself (empty if it cannot be found): the root
+   *  from which the plugins, the CLI and the viewer's files are found, in the build tree and
+   *  the install prefix alike. */
+  static std::filesystem::path coreLibraryDirectory();
 
   /** \brief Finds every varplan_plugin_*.so in the directories, in order: those with a
    *  manifest are noted for later, the others loaded now. */
