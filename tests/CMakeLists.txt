@@ -172,6 +172,21 @@ foreach(case IN LISTS bad_input_cases)
   add_test(NAME bad_input.check.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> check ${file})
   add_test(NAME bad_input.plan.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> plan ${file} --quiet)
 endforeach()
+# varplan view: a result that does not fit the problem is named, never drawn.
+set(view_problem ${CMAKE_CURRENT_SOURCE_DIR}/data/good/crlf_bom.yaml)
+set(view_cases
+  "missing|no_such_result.json|RESULT .*no_such_result.json: file not found"
+  "truncated|view_truncated.json|RESULT .*view_truncated.json: not valid JSON"
+  "wrong_joint_count|view_wrong_joint_count.json|RESULT .*view_wrong_joint_count.json: path has 3 values but the robot has 2 joints"
+  "no_path|view_no_path.json|RESULT .*view_no_path.json: it has no path to show .status no_seed.")
+foreach(case IN LISTS view_cases)
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 file)
+  list(GET fields 2 pattern)
+  add_test(NAME bad_input.view.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> view ${view_problem}
+           ${bad}/${file} -o ${CMAKE_CURRENT_BINARY_DIR}/bad_view.html)
+endforeach()
 add_test(NAME bad_input.import_moveit.broken_scene COMMAND ${expect} 2 "broken_scene.yaml:4:20: primitive type 'cone' is not supported"
   $<TARGET_FILE:varplan> import-moveit ${bad}/spatial/broken_scene.yaml ${bad}/spatial/request.yaml
   --robot ${bad}/spatial/arm.urdf -o ${CMAKE_CURRENT_BINARY_DIR}/never_written.yaml)

@@ -79,7 +79,8 @@ class DaskBenchTest(unittest.TestCase):
         port = self.address.rsplit(":", 1)[1]
         self.start(dask_command("scheduler", "--host", "127.0.0.1", "--port", port, "--dashboard-address", ":0"))
         self.workers = [self.start(dask_command("worker", self.address, "--nthreads", "1", "--no-nanny",
-                                                "--name", "w%d" % k, "--dashboard-address", ":0"))
+                                                "--name", "w%d" % k, "--dashboard-address", ":0",
+                                                "--local-directory", self.folder))
                         for k in range(2)]
 
     def start(self, command):

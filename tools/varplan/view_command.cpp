@@ -4,6 +4,7 @@
 #include "varplan/cli_support.h"
 #include "varplan/command.h"
 #include "varplan/guarded.h"
+#include "varplan/plugin/errors.h"
 #include "varplan/result_json.h"
 #include "varplan/view_data.h"
 
@@ -25,7 +26,13 @@ int runView(const ViewArguments& args, std::ostream& err) {
     const Scene scene = buildScene(problem, registry);
     const std::string title = std::filesystem::path(args.problem).filename().string() + " (" +
                               result.value("status", std::string("?")) + ")";
-    writeFile(args.output, viewPage(viewData(problem, scene, result), title), "-o");
+    nlohmann::json data;
+    try {
+      data = viewData(problem, scene, result);
+    } catch (const InputError& error) {  // what is wrong is in the result: name its file
+      throw InputError("RESULT " + args.result, error.message());
+    }
+    writeFile(args.output, viewPage(data, title), "-o");
     return 0;
   });
 }

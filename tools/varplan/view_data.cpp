@@ -205,8 +205,8 @@ nlohmann::json viewData(const Problem& problem, const Scene& scene, const nlohma
   const RobotModel& robot = *scene.robot;
   const Path path = documentPath(problem, robot, result, "path");
   if (path.empty())
-    throw InputError(
-        "view", "the result has no path to show (status " + result.value("status", std::string("?")) + ")");
+    throw InputError("result",
+                     "it has no path to show (status " + result.value("status", std::string("?")) + ")");
   const Path shown = frames(path);
   nlohmann::json data{{"joint_names", robot.jointNames()}, {"frames", nlohmann::json::array()}};
   nlohmann::json clearance = nlohmann::json::array();
