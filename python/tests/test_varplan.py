@@ -181,6 +181,24 @@ class ThreadTest(unittest.TestCase):
             t.join()
         self.assertEqual(parallel, sequential)
 
+    def test_ompl_runs_side_by_side_draw_their_own_numbers(self):
+        # Seconds-long RRTConnect searches on two threads at once: each must find the path it
+        # finds alone (OMPL's generators are seeded per run, not by the threads' order).
+        runs = [("problems/spatial/seven_dof_shelf.yaml", {"seed_planner.rng_seed": s}) for s in (3, 4)]
+        sequential = [without_times(varplan.plan(p, set=o).json) for p, o in runs]
+        parallel = [None, None]
+
+        def run(k):
+            parallel[k] = without_times(varplan.plan(runs[k][0], set=runs[k][1]).json)
+
+        threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        self.assertEqual(parallel, sequential)
+        self.assertNotEqual(sequential[0]["seed_path"], sequential[1]["seed_path"])
+
 
 class ViewTest(unittest.TestCase):
     def test_result_view_writes_one_offline_page(self):
