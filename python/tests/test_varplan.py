@@ -165,38 +165,33 @@ class PlannerTest(unittest.TestCase):
             planner.plan([0.0], [0.0, 1.0])
 
 
+def planned_in_two_threads(runs):
+    """The documents (without times) of two (problem, set) runs planned on two threads at once."""
+    parallel = [None, None]
+
+    def run(k):
+        parallel[k] = without_times(varplan.plan(runs[k][0], set=runs[k][1]).json)
+
+    threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    return parallel
+
+
 class ThreadTest(unittest.TestCase):
     def test_two_threads_give_the_sequential_results(self):
-        problems = [PLANAR, "problems/planar/eight_link_three_obstacles.yaml"]
-        sequential = [without_times(varplan.plan(p).json) for p in problems]
-        parallel = [None, None]
-
-        def run(k):
-            parallel[k] = without_times(varplan.plan(problems[k]).json)
-
-        threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-        self.assertEqual(parallel, sequential)
+        runs = [(PLANAR, None), ("problems/planar/eight_link_three_obstacles.yaml", None)]
+        sequential = [without_times(varplan.plan(p, set=o).json) for p, o in runs]
+        self.assertEqual(planned_in_two_threads(runs), sequential)
 
     def test_ompl_runs_side_by_side_draw_their_own_numbers(self):
         # Seconds-long RRTConnect searches on two threads at once: each must find the path it
         # finds alone (OMPL's generators are seeded per run, not by the threads' order).
         runs = [("problems/spatial/seven_dof_shelf.yaml", {"seed_planner.rng_seed": s}) for s in (3, 4)]
         sequential = [without_times(varplan.plan(p, set=o).json) for p, o in runs]
-        parallel = [None, None]
-
-        def run(k):
-            parallel[k] = without_times(varplan.plan(runs[k][0], set=runs[k][1]).json)
-
-        threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-        self.assertEqual(parallel, sequential)
+        self.assertEqual(planned_in_two_threads(runs), sequential)
         self.assertNotEqual(sequential[0]["seed_path"], sequential[1]["seed_path"])
 
 
