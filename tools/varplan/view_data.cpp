@@ -3,8 +3,9 @@
 #include "varplan/view_data.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
-#include <regex>
+#include <map>
 
 #include "varplan/kit/loading/input_file.h"
 #include "varplan/kit/loading/mesh_uri.h"
@@ -105,26 +106,48 @@ std::string fileBytes(const std::filesystem::path& file, std::size_t& embedded) 
   return bytes;
 }
 
+/** One `filename="..."` (or '...') attribute of an XML text: where it starts and ends and
+ *  its value; found = false when there is none from `from` on. */
+struct FilenameAttribute {
+  bool found = false;
+  std::size_t begin = 0, end = 0;
+  std::string value;
+};
+
+FilenameAttribute nextFilename(const std::string& text, std::size_t from) {
+  const std::string key = "filename";
+  for (std::size_t at = text.find(key, from); at != std::string::npos; at = text.find(key, at + 1)) {
+    std::size_t k = at + key.size();
+    while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+    if (k >= text.size() || text[k] != '=') continue;
+    ++k;
+    while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+    if (k >= text.size() || (text[k] != '"' && text[k] != '\'')) continue;
+    const std::size_t close = text.find(text[k], k + 1);
+    if (close == std::string::npos) break;
+    return {true, at, close + 1, text.substr(k + 1, close - k - 1)};
+  }
+  return {};
+}
+
 /** The URDF with each mesh filename replaced by a key of `meshes`, the file embedded there. */
 void addUrdf(const Problem& problem, nlohmann::json& data, std::size_t& embedded) {
   const std::string text =
       problem.robot.text.empty() ? detail::readInputText(problem.robot.file) : problem.robot.text;
-  const std::regex filename(R"(filename\s*=\s*"([^"]*)\")");
   std::string rewritten;
   nlohmann::json meshes = nlohmann::json::object();
   std::map<std::string, std::string> keys;  // one key per distinct filename
-  auto last = text.cbegin();
-  for (std::sregex_iterator it(text.begin(), text.end(), filename), end; it != end; ++it) {
-    const std::string uri = (*it)[1];
-    if (!keys.count(uri)) {
-      const std::filesystem::path file = detail::resolveMeshUri(uri, problem.robot.file.parent_path());
-      keys[uri] = "mesh" + std::to_string(keys.size()) + file.extension().string();
-      meshes[keys[uri]] = base64(fileBytes(file, embedded));
+  std::size_t last = 0;
+  for (FilenameAttribute a = nextFilename(text, 0); a.found; a = nextFilename(text, a.end)) {
+    if (!keys.count(a.value)) {
+      const std::filesystem::path file = detail::resolveMeshUri(a.value, problem.robot.file.parent_path());
+      keys[a.value] = "mesh" + std::to_string(keys.size()) + file.extension().string();
+      meshes[keys[a.value]] = base64(fileBytes(file, embedded));
     }
-    rewritten.append(last, (*it)[0].first).append("filename=\"" + keys[uri] + "\"");
-    last = (*it)[0].second;
+    rewritten.append(text, last, a.begin - last).append("filename=\"" + keys[a.value] + "\"");
+    last = a.end;
   }
-  rewritten.append(last, text.cend());
+  rewritten.append(text, last, std::string::npos);
   data["urdf"] = rewritten;
   data["meshes"] = meshes;
 }
