@@ -161,43 +161,12 @@ std::vector<ParameterSpec> omplParameters() {
 
 namespace {
 
-/** OMPL seeds every generator it makes from one process-wide generator, restarted by
- *  RNG::setSeed. Each run restarts it from rng_seed under this lock and makes, still under
- *  it, every object that owns a generator; so does every state sampler made later (a
- *  sampler's own generator is then reseeded from the run's seed, seededSamplers()). A run
- *  therefore draws the same numbers whatever runs beside it. Recursive: a sampler may be made
- *  while its run holds the lock. */
-std::recursive_mutex& omplRunLock() {
-  static std::recursive_mutex lock;
+/** OMPL's seeds come from one process-wide generator, restarted by RNG::setSeed: each run
+ *  restarts it from rng_seed under this lock, so that a run draws the same numbers whatever
+ *  ran before it or beside it on other threads (OMPL runs therefore take turns). */
+std::mutex& omplRunLock() {
+  static std::mutex lock;
   return lock;
-}
-
-/** Planners whose generators are all made in setup() or by the space's sampler allocator
- *  (checked against OMPL 1.5's sources): they search without the lock, side by side with
- *  other runs. The others hold it for their whole run. */
-bool searchesUnlocked(const std::string& name) {
-  return name == "RRTConnect";
-}
-
-/** A uniform sampler whose generator is seeded by the run, not by the order in which the
- *  process's threads made their generators. */
-class SeededSampler final : public ob::RealVectorStateSampler {
- public:
-  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-/** The k-th sampler of a run gets a seed from the run's seed and k (never 0, which OMPL refuses). */
-void seededSamplers(ob::RealVectorStateSpace& space, std::uint64_t rng_seed) {
-  auto made = std::make_shared<std::atomic<std::uint64_t>>(0);
-  space.setStateSamplerAllocator([rng_seed, made](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    const std::lock_guard lock(omplRunLock());  // its base class draws from the shared generator
-    std::uint64_t mixed = (rng_seed + 1) * 0x9E3779B97F4A7C15ull + (*made)++ * 0xBF58476D1CE4E5B9ull;
-    mixed ^= mixed >> 31;
-    const auto seed = static_cast<std::uint32_t>(mixed ^ (mixed >> 32));
-    return std::make_shared<SeededSampler>(s, seed == 0 ? 1u : seed);
-  });
 }
 
 std::uint_fast32_t omplSeed(std::uint64_t rng_seed) {
@@ -240,7 +209,6 @@ std::unique_ptr<og::SimpleSetup> makeSetup(const SeedPlannerRequest& request, Fa
   const PathChecker& checker = request.checker;
   const int dof = checker.robot().dof();
   const auto space = jointSpace(checker.robot());
-  seededSamplers(*space, request.rng_seed);
   auto setup = std::make_unique<og::SimpleSetup>(space);
   const ob::SpaceInformationPtr si = setup->getSpaceInformation();
   setup->setStateValidityChecker([&checker, &faults, dof](const ob::State* state) {
@@ -276,9 +244,9 @@ SeedStatus seedStatus(const ob::PlannerStatus& status, const Termination& termin
   }
 }
 
-void simplify(og::SimpleSetup& setup, og::PathSimplifier& simplifier, const std::string& how,
-              const Termination& termination) {
+void simplify(og::SimpleSetup& setup, const std::string& how, const Termination& termination) {
   if (how == "none") return;
+  og::PathSimplifier simplifier(setup.getSpaceInformation());
   og::PathGeometric& path = setup.getSolutionPath();
   if (how == "max") {
     simplifier.simplifyMax(path);
@@ -292,14 +260,11 @@ void simplify(og::SimpleSetup& setup, og::PathSimplifier& simplifier, const std:
 
 SeedResult OmplPlanner::doPlan(const SeedPlannerRequest& request) {
   const std::string& name = request.parameters.getString("planner");
-  static std::once_flag quiet;  // once: runs on other threads read the level while they search
-  std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
-  std::unique_lock lock(omplRunLock());
+  const std::lock_guard<std::mutex> lock(omplRunLock());
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(omplSeed(request.rng_seed));
   FaultCarrier faults;
   const std::unique_ptr<og::SimpleSetup> setup = makeSetup(request, faults);
-  og::PathSimplifier simplifier(setup->getSpaceInformation());  // owns a generator: made under the lock
-  if (searchesUnlocked(name)) lock.unlock();
   const Termination& termination = request.termination;
   const ob::PlannerStatus status = setup->solve(ob::PlannerTerminationCondition(
       [&termination, &faults] { return termination.shouldStop() || faults.failed(); }));
@@ -313,7 +278,7 @@ SeedResult OmplPlanner::doPlan(const SeedPlannerRequest& request) {
     result.message = "OMPL " + name + ": " + status.asString();
     return result;
   }
-  simplify(*setup, simplifier, request.parameters.getString("simplify"), termination);
+  simplify(*setup, request.parameters.getString("simplify"), termination);
   faults.rethrow();
   const og::PathGeometric& path = setup->getSolutionPath();
   const int dof = request.checker.robot().dof();
