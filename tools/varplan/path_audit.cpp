@@ -65,16 +65,7 @@ Path readResultPath(const std::string& file, const std::string& option) {
   if (!document.contains("path") || !document["path"].is_array() || document["path"].empty()) {
     throw InputError(option + " " + file, "no non-empty 'path' list");
   }
-  Path path;
-  for (const auto& point : document["path"]) {
-    std::vector<double> values;
-    for (const auto& v : point) {
-      if (!v.is_number()) throw InputError(option + " " + file, "path points must be lists of numbers");
-      values.push_back(v.get<double>());
-    }
-    path.push_back(Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(values.size())));
-  }
-  return path;
+  return pathFromJson(document["path"], option + " " + file);
 }
 
 }  // namespace varplan::cli

@@ -199,6 +199,20 @@ nlohmann::json multiStartJson(const Problem& problem, const MultiStartResult& re
   return out;
 }
 
+Path pathFromJson(const nlohmann::json& points, const std::string& where) {
+  Path path;
+  for (const auto& point : points) {
+    if (!point.is_array()) throw InputError(where, "points must be lists of numbers");
+    Configuration q(Eigen::Index(point.size()));
+    for (std::size_t k = 0; k < point.size(); ++k) {
+      if (!point[k].is_number()) throw InputError(where, "points must be lists of numbers");
+      q[Eigen::Index(k)] = point[k].get<double>();
+    }
+    path.push_back(q);
+  }
+  return path;
+}
+
 nlohmann::json readResultDocument(const std::string& file, const std::string& option) {
   std::string text;
   try {

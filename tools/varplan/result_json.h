@@ -10,6 +10,10 @@ namespace varplan::cli {
 /** \brief A path as a JSON list of configurations. */
 nlohmann::json pathJson(const Path& path);
 
+/** \brief A JSON list of configurations as a path, values as written (InputError naming
+ *  `where` unless every point is a list of numbers). */
+Path pathFromJson(const nlohmann::json& points, const std::string& where);
+
 /** \brief The result document for a finished plan. */
 nlohmann::json resultJson(const Problem& problem, const PlanResult& result);
 

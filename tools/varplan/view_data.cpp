@@ -10,6 +10,7 @@
 #include "varplan/kit/loading/input_file.h"
 #include "varplan/kit/loading/mesh_uri.h"
 #include "varplan/plugin/errors.h"
+#include "varplan/result_json.h"
 
 namespace varplan::cli {
 namespace {
@@ -37,14 +38,8 @@ Path documentPath(const Problem& problem, const RobotModel& robot, const nlohman
                   const std::string& key) {
   Path path;
   if (!result.contains(key) || !result[key].is_array()) return path;
-  for (const auto& point : result[key]) {
-    if (!point.is_array()) throw InputError("result " + key, "points must be lists of numbers");
-    std::vector<double> values;
-    for (const auto& v : point) {
-      if (!v.is_number()) throw InputError("result " + key, "points must be lists of numbers");
-      values.push_back(v.get<double>());
-    }
-    path.push_back(toInternal(problem, robot, values, key));
+  for (const Configuration& q : pathFromJson(result[key], "result " + key)) {
+    path.push_back(toInternal(problem, robot, std::vector<double>(q.data(), q.data() + q.size()), key));
   }
   return path;
 }
