@@ -18,9 +18,7 @@ import time
 import varplan
 
 # One plan twice (the same rng_seed: the same work), long enough that thread start-up is noise:
-# with the default pipeline, whose OMPL seed planner takes turns across threads (OMPL's one
-# process-wide generator, restarted per run for determinism), and with SBL seeds, which run
-# side by side.
+# the default pipeline (an OMPL RRTConnect seed) and two with SBL seeds, planar and spatial.
 SHELF = "problems/spatial/seven_dof_shelf.yaml"
 SNAKE = "problems/spatial/snake_16_window.yaml"
 CHAIN = "problems/scaling/chain_24.yaml"

@@ -31,6 +31,7 @@
 #include <mutex>
 #include <numbers>
 
+#include "run_seeds.h"
 #include "varplan/plugin/errors.h"
 
 namespace varplan::ompl_seed {
@@ -161,13 +162,16 @@ std::vector<ParameterSpec> omplParameters() {
 
 namespace {
 
-/** OMPL's seeds come from one process-wide generator, restarted by RNG::setSeed: each run
- *  restarts it from rng_seed under this lock, so that a run draws the same numbers whatever
- *  ran before it or beside it on other threads (OMPL runs therefore take turns). */
-std::mutex& omplRunLock() {
-  static std::mutex lock;
-  return lock;
+/** Planners that make no generator while they search but their samplers, through the space's
+ *  allocator (read in OMPL's RRTConnect::solve): they search without the lock, side by side with
+ *  other runs (RunSeeds keeps their draws). The others hold it to the end of their run. */
+bool searchesUnlocked(const std::string& name) {
+  return name == "RRTConnect";
 }
+
+/** Enough seeds for the generators a run makes after it lets go of the lock: one sampler for
+ *  RRTConnect's search, the simplifier and the samplers it may make to repair a path. */
+constexpr std::size_t kReservedSeeds = 64;
 
 std::uint_fast32_t omplSeed(std::uint64_t rng_seed) {
   const auto folded = static_cast<std::uint32_t>(rng_seed ^ (rng_seed >> 32));
@@ -205,10 +209,12 @@ void fixSmallProjection(const std::shared_ptr<ob::RealVectorStateSpace>& space,
 }
 
 /** A SimpleSetup with varplan's validity and certified motion checks and the planner chosen. */
-std::unique_ptr<og::SimpleSetup> makeSetup(const SeedPlannerRequest& request, FaultCarrier& faults) {
+std::unique_ptr<og::SimpleSetup> makeSetup(const SeedPlannerRequest& request, FaultCarrier& faults,
+                                           const std::shared_ptr<RunSeeds>& seeds) {
   const PathChecker& checker = request.checker;
   const int dof = checker.robot().dof();
   const auto space = jointSpace(checker.robot());
+  reseededSamplers(*space, seeds);
   auto setup = std::make_unique<og::SimpleSetup>(space);
   const ob::SpaceInformationPtr si = setup->getSpaceInformation();
   setup->setStateValidityChecker([&checker, &faults, dof](const ob::State* state) {
@@ -244,15 +250,17 @@ SeedStatus seedStatus(const ob::PlannerStatus& status, const Termination& termin
   }
 }
 
-void simplify(og::SimpleSetup& setup, const std::string& how, const Termination& termination) {
+void simplify(og::SimpleSetup& setup, const std::string& how, const Termination& termination,
+              RunSeeds& seeds) {
   if (how == "none") return;
-  og::PathSimplifier simplifier(setup.getSpaceInformation());
+  const std::unique_ptr<og::PathSimplifier> simplifier =
+      reseededSimplifier(setup.getSpaceInformation(), seeds);
   og::PathGeometric& path = setup.getSolutionPath();
   if (how == "max") {
-    simplifier.simplifyMax(path);
+    simplifier->simplifyMax(path);
   } else {
-    simplifier.simplify(path,
-                        ob::PlannerTerminationCondition([&termination] { return termination.shouldStop(); }));
+    simplifier->simplify(
+        path, ob::PlannerTerminationCondition([&termination] { return termination.shouldStop(); }));
   }
 }
 
@@ -260,11 +268,17 @@ void simplify(og::SimpleSetup& setup, const std::string& how, const Termination&
 
 SeedResult OmplPlanner::doPlan(const SeedPlannerRequest& request) {
   const std::string& name = request.parameters.getString("planner");
-  const std::lock_guard<std::mutex> lock(omplRunLock());
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  static std::once_flag quiet;  // once: runs searching on other threads read the level
+  std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
+  std::unique_lock lock(RunSeeds::runLock());
   ompl::RNG::setSeed(omplSeed(request.rng_seed));
   FaultCarrier faults;
-  const std::unique_ptr<og::SimpleSetup> setup = makeSetup(request, faults);
+  const auto seeds = std::make_shared<RunSeeds>();
+  const std::unique_ptr<og::SimpleSetup> setup = makeSetup(request, faults, seeds);
+  if (searchesUnlocked(name)) {
+    seeds->reserve(kReservedSeeds);
+    lock.unlock();
+  }
   const Termination& termination = request.termination;
   const ob::PlannerStatus status = setup->solve(ob::PlannerTerminationCondition(
       [&termination, &faults] { return termination.shouldStop() || faults.failed(); }));
@@ -278,7 +292,7 @@ SeedResult OmplPlanner::doPlan(const SeedPlannerRequest& request) {
     result.message = "OMPL " + name + ": " + status.asString();
     return result;
   }
-  simplify(*setup, request.parameters.getString("simplify"), termination);
+  simplify(*setup, request.parameters.getString("simplify"), termination, *seeds);
   faults.rethrow();
   const og::PathGeometric& path = setup->getSolutionPath();
   const int dof = request.checker.robot().dof();

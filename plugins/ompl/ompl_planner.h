@@ -21,8 +21,10 @@ std::vector<ParameterSpec> omplParameters();
  *  seed_planner.time_limit) with a path-length objective; then optionally OMPL's
  *  PathSimplifier (`simplify: default` runs simplify() within the remaining time,
  *  `max` runs simplifyMax()). OMPL's seed generator is process-wide: every run restarts it
- *  from rng_seed under a process-wide lock, so each run is deterministic for its seed
- *  whatever ran before it, and OMPL runs on several threads take turns. OMPL's statuses map
+ *  from rng_seed under a process-wide lock and makes its setup there, so each run is
+ *  deterministic for its seed whatever runs before or beside it; RRTConnect then searches
+ *  without the lock, side by side with other runs, its later generators reseeded as they
+ *  would have been under it (RunSeeds); the other planners hold it to the end. OMPL's statuses map
  *  one to one onto SeedStatus (approximate, time_limit, invalid_start, ...). */
 class OmplPlanner final : public SeedPlanner {
  protected:

@@ -187,8 +187,8 @@ class ThreadTest(unittest.TestCase):
         self.assertEqual(planned_in_two_threads(runs), sequential)
 
     def test_ompl_runs_side_by_side_draw_their_own_numbers(self):
-        # Seconds-long RRTConnect seeds on two threads at once: each run must find the path it
-        # finds alone, whatever runs beside it.
+        # Seconds-long RRTConnect searches on two threads at once, side by side (no lock over
+        # the search): each run must find the path it finds alone, whatever runs beside it.
         runs = [("problems/spatial/seven_dof_shelf.yaml", {"seed_planner.rng_seed": s}) for s in (3, 4)]
         sequential = [without_times(varplan.plan(p, set=o).json) for p, o in runs]
         self.assertEqual(planned_in_two_threads(runs), sequential)

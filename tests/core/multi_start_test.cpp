@@ -85,20 +85,23 @@ TEST(MultiStart, ATimeBudgetEndsTheRuns) {
 }
 
 TEST(MultiStart, OmplRunsUseTheirRecordedSeedsOnAnyThread) {
-  // OMPL's generator is process-wide: each run must restart it from its own seed, so run k
-  // of a parallel multi-start equals a plan of its own with rng_seed + k.
+  // OMPL's generator is process-wide: each run must restart it from its own seed, and the
+  // generators RRTConnect and the simplifier make while runs search side by side must get the
+  // seeds they get alone, so run k of a parallel multi-start equals a plan of its own with
+  // rng_seed + k.
   const std::string file = VARPLAN_PROBLEMS_DIR "/planar/six_link_five_obstacles.yaml";
-  const std::vector<std::string> sets{"plugins.seed=ompl", "plugins.solver=none", "seed_planner.rng_seed=7",
-                                      "multi_start.seeds=3", "multi_start.threads=2"};
+  const std::vector<std::string> one{"plugins.seed=ompl", "plugins.solver=none",
+                                     "seed_planner.ompl.simplify=max"};
+  std::vector<std::string> sets = one;
+  sets.insert(sets.end(), {"seed_planner.rng_seed=7", "multi_start.seeds=4", "multi_start.threads=2"});
   const MultiStartResult result = planMultiStart(loadProblem(file, sets), registry());
-  ASSERT_EQ(result.runs.size(), 3u);
+  ASSERT_EQ(result.runs.size(), 4u);
   for (std::size_t k = 0; k < result.runs.size(); ++k) {
     const StartRun& run = result.runs[k];
     EXPECT_EQ(run.rng_seed, 7 + k);
-    const PlanResult alone =
-        plan(loadProblem(file, {"plugins.seed=ompl", "plugins.solver=none",
-                                "seed_planner.rng_seed=" + std::to_string(run.rng_seed)}),
-             registry());
+    std::vector<std::string> alone_sets = one;
+    alone_sets.push_back("seed_planner.rng_seed=" + std::to_string(run.rng_seed));
+    const PlanResult alone = plan(loadProblem(file, alone_sets), registry());
     ASSERT_EQ(run.result.path.size(), alone.path.size()) << "run " << k;
     for (std::size_t i = 0; i < alone.path.size(); ++i)
       EXPECT_EQ(run.result.path[i], alone.path[i]) << "run " << k;
