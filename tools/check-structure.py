@@ -7,7 +7,7 @@
 - core/ includes only core headers (varplan/plugin, varplan/pipeline, varplan/kit) and its own
   private headers: never a plugin's or a tool's.
 - A plugin includes core's plugin interfaces and kits (never the pipeline), its own headers,
-  and the static mesh_loader helper: never another plugin.
+  and the static mesh_loader and xml_document helpers: never another plugin.
 """
 import json
 import pathlib
@@ -68,7 +68,11 @@ def plugin_allows(name, header, local):
         return True
     if re.match(r"varplan/(plugin|kit)/", header):
         return True
-    return header == "mesh_loader.h" and name.split("/")[1] in ("fcl", "bullet", "spheres", "urdf", "mesh_loader")
+    helpers = {
+        "mesh_loader.h": ("fcl", "bullet", "spheres", "urdf", "mesh_loader"),
+        "xml_document.h": ("spheres", "urdf", "xml_document"),
+    }
+    return name.split("/")[1] in helpers.get(header, ())
 
 
 def self_test():

@@ -6,7 +6,7 @@
 namespace varplan::urdf {
 
 std::vector<std::pair<std::string, std::string>> readDisabledCollisions(const std::filesystem::path& srdf) {
-  const XmlDocument doc(srdf, readTextFile(srdf));
+  const xml::XmlDocument doc(srdf, xml::readTextFile(srdf));
   if (std::string(doc.root()->Value()) != "robot") {
     throw InputError(doc.where(doc.root()), "an SRDF's root element is <robot>");
   }

@@ -26,7 +26,7 @@ bool isMovable(int type) {
          type == ::urdf::Joint::PRISMATIC;
 }
 
-const char* requiredAttribute(const XmlDocument& doc, const TiXmlElement* element, const char* name) {
+const char* requiredAttribute(const xml::XmlDocument& doc, const TiXmlElement* element, const char* name) {
   const char* value = element->Attribute(name);
   if (value == nullptr || *value == '\0') {
     throw InputError(doc.where(element),
@@ -36,7 +36,7 @@ const char* requiredAttribute(const XmlDocument& doc, const TiXmlElement* elemen
 }
 
 /** Checks what urdfdom would reject without saying where: names, joint types, links, limits. */
-void validateXml(const XmlDocument& doc, std::map<std::string, const TiXmlElement*>& links,
+void validateXml(const xml::XmlDocument& doc, std::map<std::string, const TiXmlElement*>& links,
                  std::map<std::string, const TiXmlElement*>& joints) {
   const TiXmlElement* robot = doc.root();
   if (std::string(robot->Value()) != "robot") {
@@ -108,7 +108,7 @@ bool positiveFinite(double x) {
   return x > 0.0 && std::isfinite(x);
 }
 
-Body toBody(const XmlDocument& doc, const TiXmlElement* link_element, const std::string& link,
+Body toBody(const xml::XmlDocument& doc, const TiXmlElement* link_element, const std::string& link,
             const ::urdf::Collision& collision, int index, double& radius) {
   Body body;
   body.name = link + "/" + (collision.name.empty() ? "collision" + std::to_string(index) : collision.name);
@@ -226,7 +226,7 @@ void holdJoint(const ::urdf::Joint& joint, LinkNode& node) {
 }
 
 /** The links parent first (breadth first from the root), each with its joint and bodies. */
-std::map<std::string, int> addLinks(const XmlDocument& doc, const ::urdf::ModelInterface& model,
+std::map<std::string, int> addLinks(const xml::XmlDocument& doc, const ::urdf::ModelInterface& model,
                                     const std::map<std::string, const TiXmlElement*>& link_elements,
                                     const std::vector<::urdf::JointConstSharedPtr>& chosen, TreeSpec& spec) {
   std::map<std::string, int> index;
@@ -305,7 +305,8 @@ void addAllowedPairs(const RobotSource& source, const std::map<std::string, int>
 /** A URDF's joints must form a tree: no link the child of two joints, no loop. Checked here,
  *  before urdfdom, which builds such graphs out of shared pointers it then leaks (fuzz_urdf
  *  found it) and names neither the link nor the line. */
-void requireKinematicTree(const XmlDocument& doc, const std::map<std::string, const TiXmlElement*>& joints) {
+void requireKinematicTree(const xml::XmlDocument& doc,
+                          const std::map<std::string, const TiXmlElement*>& joints) {
   std::map<std::string, const TiXmlElement*> parent_joint;  // child link -> its joint
   std::map<std::string, std::string> parent_of;
   for (const auto& [name, joint] : joints) {
@@ -332,7 +333,7 @@ void requireKinematicTree(const XmlDocument& doc, const std::map<std::string, co
 }
 
 /** Joint origins and axes must be finite: urdfdom reads "nan" and "inf" as numbers. */
-void requireFiniteJoints(const XmlDocument& doc, const ::urdf::ModelInterface& model,
+void requireFiniteJoints(const xml::XmlDocument& doc, const ::urdf::ModelInterface& model,
                          const std::map<std::string, const TiXmlElement*>& joints) {
   for (const auto& [name, joint] : model.joints_) {
     const ::urdf::Pose& o = joint->parent_to_joint_origin_transform;
@@ -346,8 +347,8 @@ void requireFiniteJoints(const XmlDocument& doc, const ::urdf::ModelInterface& m
 }
 
 std::unique_ptr<RobotModel> loadUrdf(const RobotSource& source) {
-  const std::string text = source.text.empty() ? readTextFile(source.file) : source.text;
-  const XmlDocument doc(source.file, text);
+  const std::string text = source.text.empty() ? xml::readTextFile(source.file) : source.text;
+  const xml::XmlDocument doc(source.file, text);
   std::map<std::string, const TiXmlElement*> link_elements, joint_elements;
   validateXml(doc, link_elements, joint_elements);
   requireKinematicTree(doc, joint_elements);

@@ -9,6 +9,6 @@ namespace varplan::urdf {
 /** \brief Throws InputError naming the element's line for an <origin> (xyz, rpy), a joint
  *  <axis>, or a <collision> geometry (box size, sphere radius, cylinder radius and length,
  *  mesh scale) that is not made of finite numbers of the right count and sign. */
-void validateNumbers(const XmlDocument& doc);
+void validateNumbers(const xml::XmlDocument& doc);
 
 }  // namespace varplan::urdf

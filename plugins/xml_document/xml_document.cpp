@@ -1,13 +1,15 @@
 #include "xml_document.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "varplan/kit/loading/input_file.h"
 #include "varplan/plugin/errors.h"
 
-namespace varplan::urdf {
+namespace varplan::xml {
 namespace {
 
 constexpr int kMaxXmlNesting = 256;  // a URDF nests about 5 deep
@@ -55,4 +57,27 @@ std::string readTextFile(const std::filesystem::path& file) {
   return detail::readInputText(file);
 }
 
-}  // namespace varplan::urdf
+std::optional<std::vector<double>> numbersAttribute(const XmlDocument& doc, const TiXmlElement* element,
+                                                    const char* attribute, int count, Sign sign) {
+  const char* text = element->Attribute(attribute);
+  if (text == nullptr) return std::nullopt;
+  std::istringstream words(text);
+  std::vector<double> values;
+  bool ok = true;
+  for (std::string word; ok && words >> word;) {
+    char* end = nullptr;
+    const double value = std::strtod(word.c_str(), &end);
+    ok = end != word.c_str() && *end == '\0' && std::isfinite(value) &&
+         (sign != Sign::Positive || value > 0.0) && (sign != Sign::NonZero || value != 0.0);
+    values.push_back(value);
+  }
+  if (!ok || values.size() != std::size_t(count)) {
+    const char* what = sign == Sign::Positive ? " positive" : sign == Sign::NonZero ? " non-zero" : "";
+    throw InputError(doc.where(element), std::string("<") + element->Value() + " " + attribute +
+                                             "> must be " + std::to_string(count) + what + " finite number" +
+                                             (count > 1 ? "s" : "") + ", got '" + text + "'");
+  }
+  return values;
+}
+
+}  // namespace varplan::xml

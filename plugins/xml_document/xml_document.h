@@ -6,9 +6,11 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
-namespace varplan::urdf {
+namespace varplan::xml {
 
 /** \brief A parsed XML file; InputError "file:line:column" on a syntax error. */
 class XmlDocument {
@@ -27,4 +29,12 @@ class XmlDocument {
 /** \brief The text of a file; InputError naming it when it cannot be read. */
 std::string readTextFile(const std::filesystem::path& file);
 
-}  // namespace varplan::urdf
+/** \brief What numbersAttribute() demands of each number besides being finite. */
+enum class Sign { Any, Positive, NonZero };
+
+/** \brief An attribute as exactly `count` finite numbers (separated by spaces), or nullopt
+ *  when the element has no such attribute; InputError at the element's line otherwise. */
+std::optional<std::vector<double>> numbersAttribute(const XmlDocument& doc, const TiXmlElement* element,
+                                                    const char* attribute, int count, Sign sign = Sign::Any);
+
+}  // namespace varplan::xml
