@@ -172,6 +172,23 @@ foreach(case IN LISTS bad_input_cases)
   add_test(NAME bad_input.check.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> check ${file})
   add_test(NAME bad_input.plan.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> plan ${file} --quiet)
 endforeach()
+# A sphere file (collision_backend.spheres.sphere_file) that is not spheres, names a link the
+# robot lacks, has a radius that is not a number, is not XML, or is not there.
+set(sphere_file_cases
+  "box|sphere_file_box.urdf|sphere_file_box.urdf:5: a sphere file's <collision> geometry must be a <sphere radius=...>"
+  "unknown_link|sphere_file_unknown_link.urdf|sphere_file_unknown_link.urdf:9: link 'gripper_of_another_robot' is not a link of the robot"
+  "nan_radius|sphere_file_nan_radius.urdf|sphere_file_nan_radius.urdf:5: <sphere radius> must be 1 positive finite number, got 'nan'"
+  "malformed|sphere_file_malformed.urdf|sphere_file_malformed.urdf:5:1: not well-formed XML"
+  "missing|no_such_spheres.urdf|sphere_file=.*: collision_backend.spheres.sphere_file: no such file")
+foreach(case IN LISTS sphere_file_cases)
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 file)
+  list(GET fields 2 pattern)
+  add_test(NAME bad_input.sphere_file.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> check
+           ${CMAKE_CURRENT_SOURCE_DIR}/data/good/panda_sphere_file.yaml
+           --set collision_backend.spheres.sphere_file=${bad}/${file})
+endforeach()
 # varplan view: a result that does not fit the problem is named, never drawn.
 set(view_problem ${CMAKE_CURRENT_SOURCE_DIR}/data/good/crlf_bom.yaml)
 set(view_cases
@@ -344,6 +361,10 @@ foreach(pair "fcl;fcl" "bullet;fcl" "spheres;fcl")
   set_tests_properties(spatial.panda_table_pick.${planner}_checked_by_${checker}
     PROPERTIES FIXTURES_REQUIRED panda_problem)
 endforeach()
+# The Panda modelled by VAMP's spheres, completed where they leave a mesh uncovered, the
+# file named relative to the problem: its path audited with fcl's exact meshes.
+add_test(NAME spatial.panda_sphere_file.spheres_checked_by_fcl
+  COMMAND ${e2e} $<TARGET_FILE:varplan> ${CMAKE_CURRENT_SOURCE_DIR}/data/good/panda_sphere_file.yaml spheres fcl)
 
 # Every test keeps the sphere covers it generates in the build tree, never in the user's cache.
 get_property(all_tests DIRECTORY PROPERTY TESTS)

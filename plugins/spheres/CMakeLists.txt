@@ -1,8 +1,8 @@
 add_library(varplan_spheres_backend STATIC
-  obstacle_shape.cpp sphere_cache.cpp sphere_cover.cpp sphere_distance.cpp sphere_tree.cpp spheres_backend.cpp
-  triangle_geometry.cpp voxel_grid.cpp)
+  obstacle_shape.cpp sphere_cache.cpp sphere_cover.cpp sphere_distance.cpp sphere_file.cpp
+  sphere_tree.cpp spheres_backend.cpp triangle_geometry.cpp voxel_grid.cpp)
 target_include_directories(varplan_spheres_backend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(varplan_spheres_backend PUBLIC varplan_core PRIVATE varplan_mesh_loader)
+target_link_libraries(varplan_spheres_backend PUBLIC varplan_core PRIVATE varplan_mesh_loader varplan_xml_document)
 set_target_properties(varplan_spheres_backend PROPERTIES CXX_VISIBILITY_PRESET hidden)
 varplan_add_plugin(spheres SOURCES spheres_plugin.cpp LIBRARIES varplan_spheres_backend)
 # GCC 12 at -O1 with ThreadSanitizer calls the moves of this file's nested std::variant (a

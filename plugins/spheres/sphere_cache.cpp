@@ -34,7 +34,7 @@ struct Fnv1a {
  *  independent hashes (the file name and a check inside the file). */
 std::string keyOf(const std::vector<Eigen::Vector3d>& vertices,
                   const std::vector<std::array<int, 3>>& triangles, double max_overestimate,
-                  std::size_t max_voxels, std::uint64_t basis) {
+                  std::size_t max_voxels, const std::vector<Eigen::Vector4d>& given, std::uint64_t basis) {
   Fnv1a hash{basis};
   hash.add(kCoverVersion);
   hash.add(max_overestimate);
@@ -45,6 +45,12 @@ std::string keyOf(const std::vector<Eigen::Vector3d>& vertices,
   }
   hash.add(triangles.size());
   for (const auto& t : triangles) hash.add(t);
+  if (!given.empty()) {  // (no term without them: the keys of generated covers stay as they were)
+    hash.add(given.size());
+    for (const Eigen::Vector4d& s : given) {
+      for (int i = 0; i < 4; ++i) hash.add(s[i]);
+    }
+  }
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash.state));
   return text;
@@ -114,14 +120,15 @@ std::filesystem::path cacheDirectory() {
 
 SphereCover cachedSurfaceCover(const std::vector<Eigen::Vector3d>& vertices,
                                const std::vector<std::array<int, 3>>& triangles, double max_overestimate,
-                               std::size_t max_voxels, const std::filesystem::path& directory) {
-  if (directory.empty()) return coverSurface(vertices, triangles, max_overestimate, max_voxels);
+                               std::size_t max_voxels, const std::filesystem::path& directory,
+                               const std::vector<Eigen::Vector4d>& given) {
+  if (directory.empty()) return coverSurface(vertices, triangles, max_overestimate, max_voxels, given);
   const std::filesystem::path file =
-      directory / (keyOf(vertices, triangles, max_overestimate, max_voxels, kNameBasis) + ".txt");
-  const std::string check = keyOf(vertices, triangles, max_overestimate, max_voxels, kCheckBasis);
+      directory / (keyOf(vertices, triangles, max_overestimate, max_voxels, given, kNameBasis) + ".txt");
+  const std::string check = keyOf(vertices, triangles, max_overestimate, max_voxels, given, kCheckBasis);
   SphereCover cover;
   if (readCover(file, check, cover)) return cover;
-  cover = coverSurface(vertices, triangles, max_overestimate, max_voxels);
+  cover = coverSurface(vertices, triangles, max_overestimate, max_voxels, given);
   if (!cover.spheres.empty()) writeCover(file, check, cover);
   return cover;
 }

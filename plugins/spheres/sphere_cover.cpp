@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -21,51 +20,6 @@ constexpr std::size_t kCandidatesCounted = 64;
  *  the spheres the rest. On the Panda's links 2 takes 5x the spheres of 3, and 4 saves a
  *  further 18 % for twice the time. */
 constexpr double kVoxelFraction = 3.0;
-
-/** Marks voxels whose centre lies within half a voxel diagonal of a triangle. */
-void markSurface(VoxelGrid& grid, const std::vector<Eigen::Vector3d>& vertices,
-                 const std::vector<std::array<int, 3>>& triangles) {
-  const double reach = 0.5 * kSqrt3 * grid.h;
-  for (const auto& t : triangles) {
-    const Eigen::Vector3d& a = vertices[std::size_t(t[0])];
-    const Eigen::Vector3d& b = vertices[std::size_t(t[1])];
-    const Eigen::Vector3d& c = vertices[std::size_t(t[2])];
-    const Eigen::Array3i lo = grid.cellBelow(a.cwiseMin(b).cwiseMin(c).array() - reach);
-    const Eigen::Array3i hi = grid.cellAbove(a.cwiseMax(b).cwiseMax(c).array() + reach);
-    for (int k = lo.z(); k <= hi.z(); ++k) {
-      for (int j = lo.y(); j <= hi.y(); ++j) {
-        for (int i = lo.x(); i <= hi.x(); ++i) {
-          const std::size_t v = grid.index(i, j, k);
-          if (grid.state[v] == VoxelGrid::Surface) continue;
-          const Eigen::Vector3d centre = grid.centre(i, j, k);
-          if ((closestPointOnTriangle(centre, a, b, c) - centre).norm() <= reach)
-            grid.state[v] = VoxelGrid::Surface;
-        }
-      }
-    }
-  }
-}
-
-/** Flood fill from the border through non-surface voxels: whatever it reaches is outside. */
-void markOutside(VoxelGrid& grid) {
-  std::deque<std::size_t> queue{grid.index(0, 0, 0)};
-  grid.state[queue.front()] = VoxelGrid::Outside;
-  while (!queue.empty()) {
-    const Eigen::Array3i cell = grid.cellOf(queue.front());
-    queue.pop_front();
-    for (int axis = 0; axis < 3; ++axis) {
-      for (int step : {-1, 1}) {
-        Eigen::Array3i next = cell;
-        next[axis] += step;
-        if (!grid.contains(next)) continue;
-        const std::size_t n = grid.index(next.x(), next.y(), next.z());
-        if (grid.state[n] != VoxelGrid::Unknown) continue;
-        grid.state[n] = VoxelGrid::Outside;
-        queue.push_back(n);
-      }
-    }
-  }
-}
 
 struct Greedy {
   const VoxelGrid& grid;
@@ -127,12 +81,11 @@ struct Greedy {
   }
 };
 
-}  // namespace
-
-SphereCover coverSurface(const std::vector<Eigen::Vector3d>& vertices,
-                         const std::vector<std::array<int, 3>>& triangles, double max_overestimate,
-                         std::size_t max_voxels) {
-  const double h = max_overestimate / (kVoxelFraction * kSqrt3);
+/** Voxels over the surface's box and the given spheres' (the same grid as without them when
+ *  there are none). */
+VoxelGrid gridAround(const std::vector<Eigen::Vector3d>& vertices,
+                     const std::vector<std::array<int, 3>>& triangles,
+                     const std::vector<Eigen::Vector4d>& given, double h, std::size_t max_voxels) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& t : triangles) {
     for (int corner : t) {
@@ -140,10 +93,50 @@ SphereCover coverSurface(const std::vector<Eigen::Vector3d>& vertices,
       hi = hi.cwiseMax(vertices[std::size_t(corner)]);
     }
   }
-  if (triangles.empty()) return {};
-  VoxelGrid grid(lo, hi, h, max_voxels);
-  markSurface(grid, vertices, triangles);
-  markOutside(grid);
+  for (const Eigen::Vector4d& s : given) {
+    lo = lo.cwiseMin(s.head<3>() - Eigen::Vector3d::Constant(s.w()));
+    hi = hi.cwiseMax(s.head<3>() + Eigen::Vector3d::Constant(s.w()));
+  }
+  return VoxelGrid(lo, hi, h, max_voxels);
+}
+
+/** How far at most the given spheres reach beyond the solid: over the voxels a sphere meets,
+ *  the distance from the voxel's centre to the nearest solid voxel's centre, plus half a
+ *  diagonal to any point of the cube and half a diagonal from a solid voxel's centre to the
+ *  solid (distance to a set is 1-Lipschitz). */
+double givenReach(const VoxelGrid& grid, const std::vector<Eigen::Vector4d>& given) {
+  if (given.empty()) return 0.0;
+  const std::vector<double> to_solid = grid.solidDistances();
+  const double e = 0.5 * kSqrt3 * grid.h;
+  double reach = 0.0;
+  for (const Eigen::Vector4d& s : given) {
+    const Eigen::Vector3d c = s.head<3>();
+    grid.forEachNear(grid.cellBelow(c.array()), s.w() + e, 1, [&](std::size_t v) {
+      if ((grid.centre(v) - c).norm() <= s.w() + e) reach = std::max(reach, to_solid[v] + 2.0 * e);
+    });
+  }
+  return reach;
+}
+
+/** Marks covered the solid voxels whose cube lies inside a given sphere. */
+void coverByGiven(Greedy& greedy, const std::vector<Eigen::Vector4d>& given) {
+  for (const Eigen::Vector4d& s : given) {
+    const Eigen::Vector3d c = s.head<3>();
+    greedy.grid.forEachNear(greedy.grid.cellBelow(c.array()), s.w(), 1, [&](std::size_t w) {
+      if (greedy.grid.solid(w) && greedy.farCorner(c, w) <= s.w()) greedy.covered[w] = 1;
+    });
+  }
+}
+
+}  // namespace
+
+SphereCover coverSurface(const std::vector<Eigen::Vector3d>& vertices,
+                         const std::vector<std::array<int, 3>>& triangles, double max_overestimate,
+                         std::size_t max_voxels, const std::vector<Eigen::Vector4d>& given) {
+  if (triangles.empty()) return {given, 0.0};
+  const double h = max_overestimate / (kVoxelFraction * kSqrt3);
+  VoxelGrid grid = gridAround(vertices, triangles, given, h, max_voxels);
+  grid.classify(vertices, triangles);
   const std::vector<double> depth = grid.insideDepths();
 
   std::vector<std::size_t> order;
@@ -159,7 +152,8 @@ SphereCover coverSurface(const std::vector<Eigen::Vector3d>& vertices,
   const double voxel_slack = kSqrt3 * h;  // solid voxels reach this far beyond the solid
   Greedy greedy{grid, depth, max_overestimate - voxel_slack, std::vector<char>(grid.state.size(), 0),
                 0.5 * kSqrt3 * h};
-  SphereCover cover;
+  SphereCover cover{given, givenReach(grid, given)};
+  coverByGiven(greedy, given);
   for (std::size_t v : order) {
     if (greedy.covered[v]) continue;
     const std::size_t u = greedy.bestCandidateFor(v, deepest);

@@ -27,10 +27,15 @@ struct SphereCover {
  * is the other third); spheres are picked greedily, shallowest uncovered voxel
  * first (of the candidates that cover it, the one covering most), until every solid voxel cube lies inside
  * one, and each shrunk to the voxels it covered. Every point of the union lies within max_overestimate of the
- * surface or enclosed volume. Throws TooManyVoxels (voxel_grid.h) when the grid would exceed max_voxels. */
+ * surface or enclosed volume. Throws TooManyVoxels (voxel_grid.h) when the grid would exceed max_voxels.
+ *
+ * `given` spheres (a sphere file's) are kept as they are and cover the voxels whose cubes they
+ * contain; spheres are added, as above, only for what they leave out, so the union contains the
+ * solid whatever they were. The overestimate then also bounds how far they reach beyond it
+ * (on the grid, which spans them too), however far that is. */
 SphereCover coverSurface(const std::vector<Eigen::Vector3d>& vertices,
                          const std::vector<std::array<int, 3>>& triangles, double max_overestimate,
-                         std::size_t max_voxels);
+                         std::size_t max_voxels, const std::vector<Eigen::Vector4d>& given = {});
 
 /** \brief Spheres along a capsule's axis (length of the straight part, along z) whose union
  *  contains it and reaches at most `overestimate` beyond it. */

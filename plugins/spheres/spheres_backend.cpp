@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -65,6 +66,27 @@ Triangles cylinderSurface(const Cylinder& c) {
   return t;
 }
 
+/** The triangle surface a cover of this solid covers (it contains the solid), and how far at
+ *  most it lies outside it. Spheres and capsules have none: they are covered exactly. */
+std::optional<std::pair<Triangles, double>> surfaceOf(const SolidShape& shape) {
+  if (const auto* b = std::get_if<Box>(&shape)) return std::pair{boxSurface(b->size), 0.0};
+  if (const auto* c = std::get_if<Cylinder>(&shape))
+    return std::pair{cylinderSurface(*c), c->radius / std::cos(M_PI / kCylinderSides) - c->radius};
+  if (const auto* m = std::get_if<Mesh>(&shape)) {
+    const auto mesh = mesh::loadMesh(m->file, m->scale);
+    return std::pair{Triangles{mesh->vertices, mesh->triangles}, 0.0};
+  }
+  if (const auto* prism = std::get_if<ConvexPrism>(&shape))
+    return std::pair{Triangles{prism->vertices, prism->triangles}, 0.0};
+  return std::nullopt;
+}
+
+double diagonal(const Triangles& surface) {
+  Aabb box;
+  for (const Eigen::Vector3d& v : surface.vertices) box.extend(v);
+  return (box.hi - box.lo).norm();
+}
+
 SphereTree toSet(const SphereCover& cover) {
   SphereTree set(cover.spheres);
   set.overestimate = cover.overestimate;
@@ -118,7 +140,46 @@ SpheresBackend::SpheresBackend(const RobotModel& robot, const World& world, cons
   }
   if (!p.has("cache") || p.getBool("cache")) cache_ = cacheDirectory();
   where_ = p.has("max_overestimate") ? p.where("max_overestimate") : "collision_backend.spheres";
+  if (p.has("sphere_file") && !p.getString("sphere_file").empty()) readSphereFileParameter(p);
   buildParts();
+}
+
+void SpheresBackend::readSphereFileParameter(const ParameterSet& p) {
+  sphere_file_ = p.getString("sphere_file");
+  if (!std::filesystem::is_regular_file(sphere_file_))
+    throw InputError(p.where("sphere_file"),
+                     "collision_backend.spheres.sphere_file: no such file '" + sphere_file_ + "'");
+  for (auto& [name, spheres] : readSphereFile(sphere_file_)) {
+    int link = 0;
+    while (link < robot().linkCount() && robot().linkName(link) != name) ++link;
+    if (link == robot().linkCount())
+      throw InputError(spheres.where, "link '" + name + "' is not a link of the robot");
+    file_spheres_.emplace(link, std::move(spheres));
+  }
+}
+
+SphereTree SpheresBackend::fileCoverOf(const SolidShape& shape, const BodyRef& owner) {
+  const FileSpheres& given = file_spheres_.at(owner.index);
+  const std::vector<Body>& bodies = robot().linkBodies(owner.index);
+  const auto surface = surfaceOf(shape);
+  if (bodies.size() != 1 || !surface || file_added_.count(owner.index) != 0) {
+    throw InputError(given.where, "link '" + robot().linkName(owner.index) +
+                                      "': a sphere file covers links of one mesh, box or cylinder only");
+  }
+  const Eigen::Isometry3d to_part = bodies.front().pose.inverse();  // parts are posed as their body
+  std::vector<Eigen::Vector4d> spheres;
+  for (const Eigen::Vector4d& s : given.spheres) {
+    const Eigen::Vector3d c = to_part * Eigen::Vector3d(s.head<3>());
+    spheres.emplace_back(c.x(), c.y(), c.z(), s.w());
+  }
+  const auto& [triangles, extra] = *surface;
+  const SphereCover cover =
+      cachedSurfaceCover(triangles.vertices, triangles.triangles, budgetFor(diagonal(triangles)) - extra,
+                         kMaxVoxels, cache_, spheres);
+  file_added_[owner.index] = cover.spheres.size() - spheres.size();
+  SphereTree set = toSet(cover);
+  set.overestimate += extra;
+  return set;
 }
 
 double SpheresBackend::budgetFor(double size) const {
@@ -129,23 +190,8 @@ SphereTree SpheresBackend::coverOf(const SolidShape& shape) const {
   if (const auto* s = std::get_if<Sphere>(&shape)) return toSet({{Eigen::Vector4d(0, 0, 0, s->radius)}, 0.0});
   if (const auto* c = std::get_if<Capsule>(&shape))
     return toSet(coverCapsule(c->radius, c->length, 0.5 * budgetFor(2.0 * c->radius + c->length)));
-  Triangles surface;
-  double extra = 0.0;  // how far the surface lies outside the shape
-  if (const auto* b = std::get_if<Box>(&shape)) {
-    surface = boxSurface(b->size);
-  } else if (const auto* c = std::get_if<Cylinder>(&shape)) {
-    surface = cylinderSurface(*c);
-    extra = c->radius / std::cos(M_PI / kCylinderSides) - c->radius;
-  } else if (const auto* m = std::get_if<Mesh>(&shape)) {
-    const auto mesh = mesh::loadMesh(m->file, m->scale);
-    surface = {mesh->vertices, mesh->triangles};
-  } else {
-    const auto& prism = std::get<ConvexPrism>(shape);
-    surface = {prism.vertices, prism.triangles};
-  }
-  Aabb box;
-  for (const Eigen::Vector3d& v : surface.vertices) box.extend(v);
-  const double budget = budgetFor((box.hi - box.lo).norm());
+  const auto [surface, extra] = *surfaceOf(shape);  // extra: how far the surface lies outside the shape
+  const double budget = budgetFor(diagonal(surface));
   SphereTree set =
       toSet(cachedSurfaceCover(surface.vertices, surface.triangles, budget - extra, kMaxVoxels, cache_));
   set.overestimate += extra;
@@ -155,9 +201,13 @@ SphereTree SpheresBackend::coverOf(const SolidShape& shape) const {
 Aabb SpheresBackend::addRobotGeometry(const SolidShape& shape, const BodyRef& owner) {
   SphereTree set;
   try {
-    set = coverOf(shape);
-  } catch (const TooManyVoxels& e) {  // the budget's fault: named at the key (a mesh's own errors pass)
-    throw InputError(where_, "link '" + robot().linkName(owner.index) + "': " + e.what());
+    set = file_spheres_.count(owner.index) != 0 ? fileCoverOf(shape, owner) : coverOf(shape);
+  } catch (
+      const TooManyVoxels& e) {  // the budget's or the file's fault: named there (a mesh's own errors pass)
+    const auto given = file_spheres_.find(owner.index);
+    throw InputError(given == file_spheres_.end() ? where_ : given->second.where,
+                     "link '" + robot().linkName(owner.index) + "': " + e.what() +
+                         (given == file_spheres_.end() ? "" : " (the grid spans its spheres too)"));
   }
   const Aabb box = boundsOf(set);
   link_parts_[{owner.index, owner.body}].push_back(static_cast<int>(geometries_.size()));
@@ -202,8 +252,11 @@ std::string SpheresBackend::approximationOf(const BodyRef& body, const Shape& sh
     overestimate = std::max(overestimate, set.overestimate);
   }
   std::ostringstream text;
-  text << count << " spheres containing the " << shapeKindName(shape) << " (reaching at most " << overestimate
-       << " beyond it)";
+  text << count << " spheres containing the " << shapeKindName(shape);
+  if (const auto added = file_added_.find(body.index); added != file_added_.end())
+    text << " (" << count - added->second << " from " << sphere_file_ << ", " << added->second
+         << " added where they left it uncovered)";
+  text << " (reaching at most " << overestimate << " beyond it)";
   return text.str();
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "obstacle_shape.h"
+#include "sphere_file.h"
 #include "sphere_tree.h"
 #include "varplan/kit/spatial/part_backend.h"
 
@@ -20,8 +21,10 @@ namespace varplan::spheres {
  *  the stated overestimate, so a path certified here is certified for the true geometry.
  *
  * Parameters (collision_backend.spheres): max_overestimate (world units; 0 derives 1 % of the
- * robot's reach, at most 10 % of each solid's size) and cache (covers kept under cacheDirectory()). Mesh
- * obstacles are surfaces, as in fcl: a sphere touching one reports 0 with the depth unknown. */
+ * robot's reach, at most 10 % of each solid's size), cache (covers kept under cacheDirectory())
+ * and sphere_file (a spherized URDF: its links' spheres replace the generated covers, checked
+ * against each link's solid, spheres added where they leave it uncovered: coverSurface()). Mesh obstacles are
+ * surfaces, as in fcl: a sphere touching one reports 0 with the depth unknown. */
 class SpheresBackend final : public PartBackend {
  public:
   SpheresBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);
@@ -43,6 +46,9 @@ class SpheresBackend final : public PartBackend {
 
  private:
   SphereTree coverOf(const SolidShape& shape) const;
+  /** The sphere file's spheres of the owner's link, checked against its one solid. */
+  SphereTree fileCoverOf(const SolidShape& shape, const BodyRef& owner);
+  void readSphereFileParameter(const ParameterSet& parameters);
   /** The overestimate allowed for a solid of this size (bounding-box diagonal). */
   double budgetFor(double size) const;
 
@@ -52,6 +58,9 @@ class SpheresBackend final : public PartBackend {
   std::string where_;  ///< where max_overestimate came from, for errors
   std::vector<std::variant<SphereTree, ObstacleSolid>> geometries_;
   std::map<std::pair<int, int>, std::vector<int>> link_parts_;  ///< (link, body) -> its geometries
+  std::string sphere_file_;                                     ///< empty: every cover generated
+  std::map<int, FileSpheres> file_spheres_;  ///< link -> its spheres in the sphere file (link frame)
+  std::map<int, std::size_t> file_added_;    ///< link -> spheres added where its file's left it uncovered
 };
 
 }  // namespace varplan::spheres

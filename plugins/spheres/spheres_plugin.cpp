@@ -11,7 +11,11 @@ VARPLAN_REGISTER_PLUGINS(registrar) {
            "the robot's reach, at most 10 % of each link solid's size"}
            .atLeast(0.0),
        ParameterSpec{"cache", true,
-                     "keep generated spheres under $XDG_CACHE_HOME/varplan (else ~/.cache/varplan)"}},
+                     "keep generated spheres under $XDG_CACHE_HOME/varplan (else ~/.cache/varplan)"},
+       ParameterSpec{"sphere_file", std::string(),
+                     "a spherized URDF whose links' spheres replace the generated ones (checked, spheres "
+                     "added where they leave a link uncovered); relative to the problem file",
+                     varplan::ParameterUnit::File}},
       [](const varplan::RobotModel& robot, const varplan::World& world,
          const varplan::CollisionOptions& options) {
         return std::make_unique<varplan::spheres::SpheresBackend>(robot, world, options);

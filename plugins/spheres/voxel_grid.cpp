@@ -1,15 +1,64 @@
 #include "voxel_grid.h"
 
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "triangle_geometry.h"
+
 namespace varplan::spheres {
 namespace {
 
 constexpr int kMargin = 2;
+constexpr double kSqrt3 = 1.7320508075688772;
+
+/** Marks voxels whose centre lies within half a voxel diagonal of a triangle. */
+void markSurface(VoxelGrid& grid, const std::vector<Eigen::Vector3d>& vertices,
+                 const std::vector<std::array<int, 3>>& triangles) {
+  const double reach = 0.5 * kSqrt3 * grid.h;
+  for (const auto& t : triangles) {
+    const Eigen::Vector3d& a = vertices[std::size_t(t[0])];
+    const Eigen::Vector3d& b = vertices[std::size_t(t[1])];
+    const Eigen::Vector3d& c = vertices[std::size_t(t[2])];
+    const Eigen::Array3i lo = grid.cellBelow(a.cwiseMin(b).cwiseMin(c).array() - reach);
+    const Eigen::Array3i hi = grid.cellAbove(a.cwiseMax(b).cwiseMax(c).array() + reach);
+    for (int k = lo.z(); k <= hi.z(); ++k) {
+      for (int j = lo.y(); j <= hi.y(); ++j) {
+        for (int i = lo.x(); i <= hi.x(); ++i) {
+          const std::size_t v = grid.index(i, j, k);
+          if (grid.state[v] == VoxelGrid::Surface) continue;
+          const Eigen::Vector3d centre = grid.centre(i, j, k);
+          if ((closestPointOnTriangle(centre, a, b, c) - centre).norm() <= reach)
+            grid.state[v] = VoxelGrid::Surface;
+        }
+      }
+    }
+  }
+}
+
+/** Flood fill from the border through non-surface voxels: whatever it reaches is outside. */
+void markOutside(VoxelGrid& grid) {
+  std::deque<std::size_t> queue{grid.index(0, 0, 0)};
+  grid.state[queue.front()] = VoxelGrid::Outside;
+  while (!queue.empty()) {
+    const Eigen::Array3i cell = grid.cellOf(queue.front());
+    queue.pop_front();
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int step : {-1, 1}) {
+        Eigen::Array3i next = cell;
+        next[axis] += step;
+        if (!grid.contains(next)) continue;
+        const std::size_t n = grid.index(next.x(), next.y(), next.z());
+        if (grid.state[n] != VoxelGrid::Unknown) continue;
+        grid.state[n] = VoxelGrid::Outside;
+        queue.push_back(n);
+      }
+    }
+  }
+}
 
 /** Squared distance transform along one line (Felzenszwalb and Huttenlocher, 2012): out[q] =
  *  min over p of (q - p)^2 + f[p]. */
@@ -79,10 +128,29 @@ Eigen::Array3i VoxelGrid::cellAbove(const Eigen::Array3d& point) const {
   return ((point - origin.array()) / h).ceil().cast<int>().max(0).min(n - 1);
 }
 
+void VoxelGrid::classify(const std::vector<Eigen::Vector3d>& vertices,
+                         const std::vector<std::array<int, 3>>& triangles) {
+  markSurface(*this, vertices, triangles);
+  markOutside(*this);
+}
+
 std::vector<double> VoxelGrid::insideDepths() const {
+  std::vector<double> d = squaredCellDistances(true);
+  const double half_diagonal = 0.5 * std::sqrt(3.0) * h;
+  for (double& x : d) x = std::max(0.0, h * std::sqrt(x) * (1.0 - 1e-12) - half_diagonal);
+  return d;
+}
+
+std::vector<double> VoxelGrid::solidDistances() const {
+  std::vector<double> d = squaredCellDistances(false);
+  for (double& x : d) x = h * std::sqrt(x) * (1.0 + 1e-12);
+  return d;
+}
+
+std::vector<double> VoxelGrid::squaredCellDistances(bool to_outside) const {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> d(state.size());
-  for (std::size_t v = 0; v < state.size(); ++v) d[v] = state[v] == Outside ? 0.0 : inf;
+  for (std::size_t v = 0; v < state.size(); ++v) d[v] = (state[v] == Outside) == to_outside ? 0.0 : inf;
   const int longest = n.maxCoeff();
   std::vector<double> line, out, z(std::size_t(longest) + 1);
   std::vector<int> hull(static_cast<std::size_t>(longest));
@@ -100,8 +168,6 @@ std::vector<double> VoxelGrid::insideDepths() const {
       }
     }
   }
-  const double half_diagonal = 0.5 * std::sqrt(3.0) * h;
-  for (double& x : d) x = std::max(0.0, h * std::sqrt(x) * (1.0 - 1e-12) - half_diagonal);
   return d;
 }
 

@@ -2,6 +2,7 @@
 /** \file
  * \brief A regular grid of voxels around a triangle surface, for building sphere covers.
  */
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -48,15 +49,30 @@ struct VoxelGrid {
         for (int i = lo.x(); i <= hi.x(); i += stride) f(index(i, j, k));
   }
 
+  /** \brief Marks Surface the voxels whose centre lies within half a voxel diagonal of a
+   *  triangle (so every surface point lies in one), then Outside what a flood fill from the
+   *  border reaches through the others; what stays Unknown is enclosed. */
+  void classify(const std::vector<Eigen::Vector3d>& vertices,
+                const std::vector<std::array<int, 3>>& triangles);
+
   /** \brief For every voxel, the radius of the largest ball about its centre that lies inside
    *  the union of the solid (not outside) voxels: the distance to the nearest outside voxel
    *  centre less half a voxel diagonal (an exact Euclidean distance transform). */
   std::vector<double> insideDepths() const;
 
+  /** \brief For every voxel, the distance from its centre to the nearest solid voxel centre
+   *  (0 for solid voxels; an exact Euclidean distance transform). */
+  std::vector<double> solidDistances() const;
+
   Eigen::Vector3d origin;  ///< centre of voxel (0, 0, 0)
   double h;
   Eigen::Array3i n;
   std::vector<State> state;
+
+ private:
+  /** Squared distances in cells from every voxel centre to the nearest centre of an outside
+   *  voxel (to_outside) or of a solid one. */
+  std::vector<double> squaredCellDistances(bool to_outside) const;
 };
 
 }  // namespace varplan::spheres

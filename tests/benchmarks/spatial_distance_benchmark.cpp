@@ -1,5 +1,7 @@
 // Cost of one distance query per 3D backend: the Panda (meshes) in a MotionBenchMaker
-// bookshelf scene (4 boxes, 3 cylinders), at collision-free random configurations.
+// bookshelf scene (4 boxes, 3 cylinders), at collision-free random configurations. Backend 3
+// is spheres with VAMP's spherized Panda as its sphere file (completed where it leaves a mesh
+// uncovered).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -25,6 +27,12 @@ struct PandaScene {
     world = std::move(scene.world);
     for (const char* name : kBackends)
       backends.push_back(registry.createCollisionBackend(name, *robot, world, {}));
+    CollisionOptions with_file;
+    with_file.parameters =
+        ParameterSet({ParameterSpec{"sphere_file", std::string(), ""}}, "collision_backend.spheres");
+    with_file.parameters.set("sphere_file",
+                             std::string(VARPLAN_SOURCE_DIR "/robots/panda/panda_spherized.urdf"), "");
+    backends.push_back(registry.createCollisionBackend("spheres", *robot, world, with_file));
     std::mt19937 rng(1);
     while (configurations.size() < 256) {
       Eigen::VectorXd q(robot->dof());
@@ -51,7 +59,7 @@ void BM_PandaDistance(benchmark::State& state) {
     benchmark::DoNotOptimize(backend.distance(scene().configurations[k++ % 256], gradient));
   }
 }
-BENCHMARK(BM_PandaDistance)->ArgsProduct({{0, 1, 2}, {0, 1}})->ArgNames({"backend", "gradient"});
+BENCHMARK(BM_PandaDistance)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->ArgNames({"backend", "gradient"});
 
 void BM_PandaInCollision(benchmark::State& state) {
   const CollisionBackend& backend = *scene().backends[std::size_t(state.range(0))];
@@ -59,7 +67,7 @@ void BM_PandaInCollision(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(backend.inCollision(scene().configurations[k++ % 256]));
 }
-BENCHMARK(BM_PandaInCollision)->Arg(0)->Arg(1)->Arg(2)->ArgNames({"backend"});
+BENCHMARK(BM_PandaInCollision)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->ArgNames({"backend"});
 
 }  // namespace
 }  // namespace varplan::test

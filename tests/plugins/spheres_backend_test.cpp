@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <random>
 
 #include "mesh_loader.h"
 #include "obstacle_shape.h"
 #include "sphere_cache.h"
 #include "sphere_cover.h"
+#include "sphere_file.h"
 #include "spheres_backend.h"
 #include "support/installed_plugins.h"
 #include "support/mbm_scene.h"
@@ -63,9 +65,23 @@ double largestReachBeyond(const SphereCover& cover, const spheres::TriangleTree&
   return largest;
 }
 
-/** Every link mesh of a robot: the cover holds each vertex and 4,000 area-weighted surface
- *  samples, and reaches no farther than it states, at most max_overestimate. */
-void expectMeshCoversContainTheirMeshes(const std::string& robot_name) {
+/** A sphere file's spheres of a link (link frame), in the frame of the link's body. */
+std::vector<Eigen::Vector4d> givenSpheres(const std::map<std::string, spheres::FileSpheres>* file,
+                                          const std::string& link, const Body& body) {
+  std::vector<Eigen::Vector4d> given;
+  if (file == nullptr || file->count(link) == 0) return given;
+  for (const Eigen::Vector4d& s : file->at(link).spheres) {
+    const Eigen::Vector3d c = body.pose.inverse() * Eigen::Vector3d(s.head<3>());
+    given.emplace_back(c.x(), c.y(), c.z(), s[3]);
+  }
+  return given;
+}
+
+/** Every link mesh of a robot: the cover (completing the sphere file's spheres, if given) holds
+ *  each vertex and 4,000 area-weighted surface samples, and reaches no farther than it states;
+ *  a generated cover at most max_overestimate, a completed one starts with the file's spheres. */
+void expectMeshCoversContainTheirMeshes(
+    const std::string& robot_name, const std::map<std::string, spheres::FileSpheres>* sphere_file = nullptr) {
   const MbmScene scene = loadMbmScene(installedPlugins(), robot_name, "table_pick_" + robot_name, "0001");
   constexpr double kMaxOverestimate = 0.01;
   std::mt19937 rng(11);
@@ -76,11 +92,16 @@ void expectMeshCoversContainTheirMeshes(const std::string& robot_name) {
       const auto* file = std::get_if<Mesh>(&body.shape);
       if (file == nullptr) continue;
       const auto mesh = mesh::loadMesh(file->file, file->scale);
+      const std::vector<Eigen::Vector4d> given = givenSpheres(sphere_file, scene.robot->linkName(link), body);
       const SphereCover cover =
-          spheres::coverSurface(mesh->vertices, mesh->triangles, kMaxOverestimate, kMaxVoxels);
+          spheres::coverSurface(mesh->vertices, mesh->triangles, kMaxOverestimate, kMaxVoxels, given);
       ++meshes;
       total += cover.spheres.size();
-      EXPECT_LE(cover.overestimate, kMaxOverestimate * (1 + 1e-9)) << file->file;
+      ASSERT_GE(cover.spheres.size(), given.size());
+      for (std::size_t i = 0; i < given.size(); ++i) EXPECT_EQ(cover.spheres[i], given[i]) << file->file;
+      if (given.empty()) {
+        EXPECT_LE(cover.overestimate, kMaxOverestimate * (1 + 1e-9)) << file->file;
+      }
       for (const Eigen::Vector3d& v : mesh->vertices)
         ASSERT_TRUE(insideUnion(cover, v)) << file->file << " " << v.transpose();
       std::vector<double> areas;
@@ -100,8 +121,8 @@ void expectMeshCoversContainTheirMeshes(const std::string& robot_name) {
       const double reach = largestReachBeyond(cover, spheres::TriangleTree(mesh->vertices, mesh->triangles));
       EXPECT_LE(reach, cover.overestimate + 1e-9) << file->file;
       std::cout << robot_name << " " << scene.robot->linkName(link) << ": " << cover.spheres.size()
-                << " spheres, stated overestimate " << cover.overestimate << ", largest found " << reach
-                << "\n";
+                << " spheres (" << given.size() << " given), stated overestimate " << cover.overestimate
+                << ", largest found " << reach << "\n";
     }
   }
   EXPECT_GT(meshes, 5);
@@ -114,6 +135,65 @@ TEST(SphereCover, ContainsEveryPandaMeshAndReachesNoFartherThanStated) {
 
 TEST(SphereCover, ContainsEveryUr5MeshAndReachesNoFartherThanStated) {
   expectMeshCoversContainTheirMeshes("ur5");
+}
+
+TEST(SphereCover, CompletesVampsSpherizedPandaUntilItContainsEveryMesh) {
+  const auto file = spheres::readSphereFile(VARPLAN_SOURCE_DIR "/robots/panda/panda_spherized.urdf");
+  std::size_t given = 0;
+  for (const auto& [link, spheres] : file) given += spheres.spheres.size();
+  EXPECT_EQ(given, 59u);  // VAMP's decomposition (robots/panda/SOURCE.txt)
+  expectMeshCoversContainTheirMeshes("panda", &file);
+}
+
+/** The solid box of half sizes `half` about the origin, as twelve triangles. */
+std::pair<std::vector<Eigen::Vector3d>, std::vector<std::array<int, 3>>> boxTriangles(
+    const Eigen::Vector3d& half) {
+  std::vector<Eigen::Vector3d> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.emplace_back((i & 1 ? 1 : -1) * half.x(), (i & 2 ? 1 : -1) * half.y(),
+                         (i & 4 ? 1 : -1) * half.z());
+  return {corners,
+          {{0, 1, 3},
+           {0, 3, 2},
+           {4, 5, 7},
+           {4, 7, 6},
+           {0, 1, 5},
+           {0, 5, 4},
+           {2, 3, 7},
+           {2, 7, 6},
+           {0, 2, 6},
+           {0, 6, 4},
+           {1, 3, 7},
+           {1, 7, 5}}};
+}
+
+TEST(SphereCover, KeepsGivenSpheresAndFillsInWhatTheyLeaveOut) {
+  const Eigen::Vector3d half(0.2, 0.05, 0.1);
+  const auto [corners, faces] = boxTriangles(half);
+  // One sphere over the left half of the box, reaching 0.07 beyond its sides in y.
+  const std::vector<Eigen::Vector4d> given = {{-0.1, 0.0, 0.0, 0.12}};
+  const SphereCover cover = spheres::coverSurface(corners, faces, 0.01, kMaxVoxels, given);
+  ASSERT_GT(cover.spheres.size(), 1u);
+  EXPECT_EQ(cover.spheres.front(), given.front());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 20000; ++k) {
+    const Eigen::Vector3d in_box = half.cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    ASSERT_TRUE(insideUnion(cover, in_box)) << in_box.transpose();
+  }
+  for (const Eigen::Vector3d& c : corners) EXPECT_TRUE(insideUnion(cover, c));
+  const double reach = largestReachBeyond(cover, spheres::TriangleTree(corners, faces));
+  EXPECT_GE(reach, 0.06);                       // the given sphere's overhang (0.07) is found ...
+  EXPECT_LE(reach, cover.overestimate + 1e-9);  // ... and stated
+}
+
+TEST(SphereCover, AddsNothingToGivenSpheresThatContainTheSolid) {
+  const Eigen::Vector3d half(0.2, 0.05, 0.1);
+  const auto [corners, faces] = boxTriangles(half);
+  const std::vector<Eigen::Vector4d> given = {{0.0, 0.0, 0.0, half.norm() + 0.01}};
+  const SphereCover cover = spheres::coverSurface(corners, faces, 0.02, kMaxVoxels, given);
+  ASSERT_EQ(cover.spheres.size(), 1u);
+  EXPECT_GE(cover.overestimate, half.norm() + 0.01 - half.y());  // the sphere's top lies that far off
 }
 
 TEST(SphereCover, ContainsTheVolumeOfABoxAndOfACapsule) {
@@ -229,6 +309,44 @@ TEST(SpheresDistanceProperty, BracketsFclsExactDistancesOnThePandaAndTheUr5) {
             << " colliding; the spheres' largest shortfall " << largest_shortfall << " m\n";
   EXPECT_GT(separated, 1000);
   EXPECT_GT(colliding, 1000);
+}
+
+/** The same bracket with the Panda's links modelled by VAMP's spheres completed where they leave
+ *  a mesh uncovered (collision_backend.spheres.sphere_file), 1,001 configurations. */
+TEST(SpheresDistanceProperty, ASphereFileModelBracketsFclsExactDistancesOnThePanda) {
+  constexpr double kTolerance = 1e-9;
+  std::mt19937 rng(20261218);
+  CollisionOptions options;
+  options.parameters =
+      ParameterSet({ParameterSpec{"sphere_file", std::string(), ""}}, "collision_backend.spheres");
+  options.parameters.set("sphere_file", std::string(VARPLAN_SOURCE_DIR "/robots/panda/panda_spherized.urdf"),
+                         "test");
+  int separated = 0, colliding = 0;
+  for (const char* kind : {"bookshelf_small", "bookshelf_tall", "bookshelf_thin", "box", "cage", "table_pick",
+                           "table_under_pick"}) {
+    const MbmScene scene = loadMbmScene(installedPlugins(), "panda", std::string(kind) + "_panda", "0001");
+    const RobotModel& robot = *scene.robot;
+    const auto fcl = installedPlugins().createCollisionBackend("fcl", robot, scene.world, {});
+    const spheres::SpheresBackend spheres(robot, scene.world, options);
+    const double bound = 2.0 * spheres.largestOverestimate();
+    for (int k = 0; k < 143; ++k) {
+      Eigen::VectorXd q(robot.dof());
+      for (int j = 0; j < q.size(); ++j)
+        q[j] =
+            std::uniform_real_distribution<double>(robot.jointLimit(j).lower, robot.jointLimit(j).upper)(rng);
+      const double exact = fcl->distance(q).distance, covered = spheres.distance(q).distance;
+      if (fcl->inCollision(q)) {
+        ++colliding;
+        ASSERT_TRUE(spheres.inCollision(q)) << kind << " q " << q.transpose();
+        continue;
+      }
+      ++separated;
+      ASSERT_LE(covered, exact + kTolerance) << kind << " q " << q.transpose();
+      ASSERT_GE(covered, exact - bound - kTolerance) << kind << " q " << q.transpose();
+    }
+  }
+  EXPECT_GT(separated, 100);
+  EXPECT_GT(colliding, 100);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "plugin_parameters.h"
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "varplan/kit/loading/yaml_fields.h"
@@ -10,7 +11,7 @@ namespace varplan::detail {
 namespace {
 
 ParameterValue readValue(const ParameterSpec& spec, const YAML::Node& node, const std::string& where,
-                         double angle_scale) {
+                         double angle_scale, const std::filesystem::path& folder) {
   const double scale = spec.unit == ParameterUnit::Angle ? angle_scale : 1.0;
   if (std::holds_alternative<bool>(spec.default_value)) {
     try {
@@ -28,6 +29,9 @@ ParameterValue readValue(const ParameterSpec& spec, const YAML::Node& node, cons
   if (std::holds_alternative<double>(spec.default_value)) return toNumber(node, where) * scale;
   if (std::holds_alternative<std::string>(spec.default_value)) {
     if (!node.IsScalar()) throw InputError(where, "expected a string");
+    const std::filesystem::path named = node.Scalar();
+    if (spec.unit == ParameterUnit::File && !named.empty() && named.is_relative())
+      return (folder / named).lexically_normal().string();
     return node.Scalar();
   }
   std::vector<double> values = toNumbers(node, where);
@@ -66,7 +70,7 @@ ParameterSet pluginParameters(const Problem& problem, const PluginInfo& plugin, 
                                           " takes: " + allowedKeys(plugin) + ")");
     }
     try {
-      ParameterValue value = readValue(*spec, YAML::Load(raw.yaml), raw.where, angle_scale);
+      ParameterValue value = readValue(*spec, YAML::Load(raw.yaml), raw.where, angle_scale, problem.folder);
       const std::string wrong = checkAllowed(*spec, value);
       if (!wrong.empty()) throw InputError(raw.where, wrong + ", got " + raw.yaml);
       parameters.set(key, std::move(value), raw.where);

@@ -309,6 +309,7 @@ namespace {
 Problem problemFromYaml(YAML::Node root, const fs::path& folder, const std::string& name,
                         const std::vector<std::string>& overrides) {
   Problem problem;
+  problem.folder = folder;
   SourceLocator locator(name);
   if (!root.IsMap()) throw InputError(name, "a problem file must be a map of keys");
   for (const std::string& argument : overrides) {

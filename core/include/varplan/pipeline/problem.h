@@ -115,7 +115,8 @@ using PluginSection = std::map<std::string, RawParameter>;
 
 /** \brief Everything a problem file says, loaded and checked, with defaults applied. */
 struct Problem {
-  std::filesystem::path file;  ///< empty for problems built in code
+  std::filesystem::path file;    ///< empty for problems built in code
+  std::filesystem::path folder;  ///< relative file names in the problem resolve against it
   int format_version = kFormatVersion;
   RobotSource robot;
   std::filesystem::path world_file;

@@ -13,9 +13,10 @@ namespace varplan {
 
 using ParameterValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>>;
 
-/** \brief What a parameter's number measures; Angle values are converted from the
- *  problem's angle_unit to radians before the plugin sees them. */
-enum class ParameterUnit { None, Angle };
+/** \brief What a parameter's value measures; Angle values are converted from the
+ *  problem's angle_unit to radians before the plugin sees them; a relative File (a string)
+ *  is resolved against the problem file's folder, as the robot and world files are. */
+enum class ParameterUnit { None, Angle, File };
 
 /** \brief Declaration of one parameter: its name, type (that of the default), meaning, and
  *  the values it allows. The pipeline checks every value against the declaration before the

@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="panda">
+  <link name="panda_link0">
+    <collision>
+      <geometry><sphere radius="nan"/></geometry>
+    </collision>
+  </link>
+</robot>
