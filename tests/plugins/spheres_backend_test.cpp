@@ -268,85 +268,76 @@ TEST(SphereCache, GivesBitIdenticalCoversAndRebuildsAFileThatDoesNotParse) {
   std::filesystem::remove_all(directory);
 }
 
-/** 10,010 random configurations within the joint limits, the 7 MotionBenchMaker scene kinds of
- *  the Panda and of the UR5: the spheres contain the links, so their distance never exceeds
- *  FCL's (exact triangles), never misses a collision, and falls short by at most the covers'
- *  overestimate (twice it for a pair of links). */
-TEST(SpheresDistanceProperty, BracketsFclsExactDistancesOnThePandaAndTheUr5) {
-  constexpr int kPerScene = 715;
-  constexpr double kTolerance = 1e-9;
-  std::mt19937 rng(20261217);
+/** What a comparison with fcl's exact distances found. */
+struct Bracket {
   int separated = 0, colliding = 0;
   double largest_shortfall = 0.0;
-  for (const std::string robot_name : {"panda", "ur5"}) {
-    for (const char* kind : {"bookshelf_small", "bookshelf_tall", "bookshelf_thin", "box", "cage",
-                             "table_pick", "table_under_pick"}) {
-      const MbmScene scene =
-          loadMbmScene(installedPlugins(), robot_name, std::string(kind) + "_" + robot_name, "0001");
-      const RobotModel& robot = *scene.robot;
-      const auto fcl = installedPlugins().createCollisionBackend("fcl", robot, scene.world, {});
-      const spheres::SpheresBackend spheres(robot, scene.world, {});
-      const double bound = 2.0 * spheres.largestOverestimate();
-      for (int k = 0; k < kPerScene; ++k) {
-        Eigen::VectorXd q(robot.dof());
-        for (int j = 0; j < q.size(); ++j)
-          q[j] = std::uniform_real_distribution<double>(robot.jointLimit(j).lower,
-                                                        robot.jointLimit(j).upper)(rng);
-        const double exact = fcl->distance(q).distance, covered = spheres.distance(q).distance;
-        if (fcl->inCollision(q)) {
-          ++colliding;
-          ASSERT_TRUE(spheres.inCollision(q)) << kind << " q " << q.transpose();
-          continue;
-        }
-        ++separated;
-        ASSERT_LE(covered, exact + kTolerance) << kind << " q " << q.transpose();
-        ASSERT_GE(covered, exact - bound - kTolerance) << kind << " q " << q.transpose();
-        largest_shortfall = std::max(largest_shortfall, exact - covered);
-      }
-    }
-  }
-  std::cout << "fcl vs spheres: " << separated << " separated, " << colliding
-            << " colliding; the spheres' largest shortfall " << largest_shortfall << " m\n";
-  EXPECT_GT(separated, 1000);
-  EXPECT_GT(colliding, 1000);
-}
+};
 
-/** The same bracket with the Panda's links modelled by VAMP's spheres completed where they leave
- *  a mesh uncovered (collision_backend.spheres.sphere_file), 1,001 configurations. */
-TEST(SpheresDistanceProperty, ASphereFileModelBracketsFclsExactDistancesOnThePanda) {
+/** `per_scene` random configurations within the joint limits in each of the 7 MotionBenchMaker
+ *  scene kinds of a robot: the spheres contain the links, so their distance never exceeds FCL's
+ *  (exact triangles), never misses a collision, and falls short by at most the covers'
+ *  overestimate (twice it for a pair of links). */
+void expectBracketsFcl(const std::string& robot_name, const CollisionOptions& options, int per_scene,
+                       std::mt19937& rng, Bracket& found) {
   constexpr double kTolerance = 1e-9;
-  std::mt19937 rng(20261218);
-  CollisionOptions options;
-  options.parameters =
-      ParameterSet({ParameterSpec{"sphere_file", std::string(), ""}}, "collision_backend.spheres");
-  options.parameters.set("sphere_file", std::string(VARPLAN_SOURCE_DIR "/robots/panda/panda_spherized.urdf"),
-                         "test");
-  int separated = 0, colliding = 0;
   for (const char* kind : {"bookshelf_small", "bookshelf_tall", "bookshelf_thin", "box", "cage", "table_pick",
                            "table_under_pick"}) {
-    const MbmScene scene = loadMbmScene(installedPlugins(), "panda", std::string(kind) + "_panda", "0001");
+    const MbmScene scene =
+        loadMbmScene(installedPlugins(), robot_name, std::string(kind) + "_" + robot_name, "0001");
     const RobotModel& robot = *scene.robot;
     const auto fcl = installedPlugins().createCollisionBackend("fcl", robot, scene.world, {});
     const spheres::SpheresBackend spheres(robot, scene.world, options);
     const double bound = 2.0 * spheres.largestOverestimate();
-    for (int k = 0; k < 143; ++k) {
+    for (int k = 0; k < per_scene; ++k) {
       Eigen::VectorXd q(robot.dof());
       for (int j = 0; j < q.size(); ++j)
         q[j] =
             std::uniform_real_distribution<double>(robot.jointLimit(j).lower, robot.jointLimit(j).upper)(rng);
       const double exact = fcl->distance(q).distance, covered = spheres.distance(q).distance;
       if (fcl->inCollision(q)) {
-        ++colliding;
+        ++found.colliding;
         ASSERT_TRUE(spheres.inCollision(q)) << kind << " q " << q.transpose();
         continue;
       }
-      ++separated;
+      ++found.separated;
       ASSERT_LE(covered, exact + kTolerance) << kind << " q " << q.transpose();
       ASSERT_GE(covered, exact - bound - kTolerance) << kind << " q " << q.transpose();
+      found.largest_shortfall = std::max(found.largest_shortfall, exact - covered);
     }
   }
-  EXPECT_GT(separated, 100);
-  EXPECT_GT(colliding, 100);
+}
+
+/** 10,010 configurations, the Panda's and the UR5's generated covers. */
+TEST(SpheresDistanceProperty, BracketsFclsExactDistancesOnThePandaAndTheUr5) {
+  std::mt19937 rng(20261217);
+  Bracket found;
+  for (const std::string robot_name : {"panda", "ur5"}) {
+    expectBracketsFcl(robot_name, {}, 715, rng, found);
+    if (HasFatalFailure()) return;
+  }
+  std::cout << "fcl vs spheres: " << found.separated << " separated, " << found.colliding
+            << " colliding; the spheres' largest shortfall " << found.largest_shortfall << " m\n";
+  EXPECT_GT(found.separated, 1000);
+  EXPECT_GT(found.colliding, 1000);
+}
+
+/** 1,001 configurations, the Panda's links modelled by VAMP's spheres completed where they
+ *  leave a mesh uncovered (collision_backend.spheres.sphere_file). */
+TEST(SpheresDistanceProperty, ASphereFileModelBracketsFclsExactDistancesOnThePanda) {
+  std::mt19937 rng(20261218);
+  CollisionOptions options;
+  options.parameters =
+      ParameterSet({ParameterSpec{"sphere_file", std::string(), ""}}, "collision_backend.spheres");
+  options.parameters.set("sphere_file", std::string(VARPLAN_SOURCE_DIR "/robots/panda/panda_spherized.urdf"),
+                         "test");
+  Bracket found;
+  expectBracketsFcl("panda", options, 143, rng, found);
+  if (HasFatalFailure()) return;
+  std::cout << "fcl vs spheres with the sphere file: " << found.separated << " separated, " << found.colliding
+            << " colliding; the spheres' largest shortfall " << found.largest_shortfall << " m\n";
+  EXPECT_GT(found.separated, 100);
+  EXPECT_GT(found.colliding, 100);
 }
 
 }  // namespace
