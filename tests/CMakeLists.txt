@@ -173,10 +173,12 @@ foreach(case IN LISTS bad_input_cases)
   add_test(NAME bad_input.plan.${name} COMMAND ${expect} 2 "${pattern}" $<TARGET_FILE:varplan> plan ${file} --quiet)
 endforeach()
 # A sphere file (collision_backend.spheres.sphere_file) that is not spheres, names a link the
-# robot lacks, has a radius that is not a number, is not XML, or is not there.
+# robot lacks or one without geometry to check against, has a radius that is not a number, is
+# not XML, or is not there.
 set(sphere_file_cases
   "box|sphere_file_box.urdf|sphere_file_box.urdf:5: a sphere file's <collision> geometry must be a <sphere radius=...>"
   "unknown_link|sphere_file_unknown_link.urdf|sphere_file_unknown_link.urdf:9: link 'gripper_of_another_robot' is not a link of the robot"
+  "link_without_geometry|sphere_file_link_without_geometry.urdf|sphere_file_link_without_geometry.urdf:3: link 'panda_link8' has no collision geometry in the robot"
   "nan_radius|sphere_file_nan_radius.urdf|sphere_file_nan_radius.urdf:5: <sphere radius> must be 1 positive finite number, got 'nan'"
   "malformed|sphere_file_malformed.urdf|sphere_file_malformed.urdf:5:1: not well-formed XML"
   "missing|no_such_spheres.urdf|sphere_file=.*: collision_backend.spheres.sphere_file: no such file")

@@ -154,6 +154,8 @@ void SpheresBackend::readSphereFileParameter(const ParameterSet& p) {
     while (link < robot().linkCount() && robot().linkName(link) != name) ++link;
     if (link == robot().linkCount())
       throw InputError(spheres.where, "link '" + name + "' is not a link of the robot");
+    if (robot().linkBodies(link).empty())  // nothing to check them against: refused, not ignored
+      throw InputError(spheres.where, "link '" + name + "' has no collision geometry in the robot");
     file_spheres_.emplace(link, std::move(spheres));
   }
 }
