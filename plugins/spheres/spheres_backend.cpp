@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -66,19 +65,18 @@ Triangles cylinderSurface(const Cylinder& c) {
   return t;
 }
 
-/** The triangle surface a cover of this solid covers (it contains the solid), and how far at
- *  most it lies outside it. Spheres and capsules have none: they are covered exactly. */
-std::optional<std::pair<Triangles, double>> surfaceOf(const SolidShape& shape) {
-  if (const auto* b = std::get_if<Box>(&shape)) return std::pair{boxSurface(b->size), 0.0};
+/** The triangle surface a cover of a box, cylinder, mesh or prism covers (it contains the
+ *  solid), and how far at most it lies outside it. */
+std::pair<Triangles, double> surfaceOf(const SolidShape& shape) {
+  if (const auto* b = std::get_if<Box>(&shape)) return {boxSurface(b->size), 0.0};
   if (const auto* c = std::get_if<Cylinder>(&shape))
-    return std::pair{cylinderSurface(*c), c->radius / std::cos(M_PI / kCylinderSides) - c->radius};
+    return {cylinderSurface(*c), c->radius / std::cos(M_PI / kCylinderSides) - c->radius};
   if (const auto* m = std::get_if<Mesh>(&shape)) {
     const auto mesh = mesh::loadMesh(m->file, m->scale);
-    return std::pair{Triangles{mesh->vertices, mesh->triangles}, 0.0};
+    return {Triangles{mesh->vertices, mesh->triangles}, 0.0};
   }
-  if (const auto* prism = std::get_if<ConvexPrism>(&shape))
-    return std::pair{Triangles{prism->vertices, prism->triangles}, 0.0};
-  return std::nullopt;
+  const auto& prism = std::get<ConvexPrism>(shape);
+  return {Triangles{prism.vertices, prism.triangles}, 0.0};
 }
 
 double diagonal(const Triangles& surface) {
@@ -163,8 +161,8 @@ void SpheresBackend::readSphereFileParameter(const ParameterSet& p) {
 SphereTree SpheresBackend::fileCoverOf(const SolidShape& shape, const BodyRef& owner) {
   const FileSpheres& given = file_spheres_.at(owner.index);
   const std::vector<Body>& bodies = robot().linkBodies(owner.index);
-  const auto surface = surfaceOf(shape);
-  if (bodies.size() != 1 || !surface || file_added_.count(owner.index) != 0) {
+  const bool round = std::holds_alternative<Sphere>(shape) || std::holds_alternative<Capsule>(shape);
+  if (bodies.size() != 1 || round || file_added_.count(owner.index) != 0) {
     throw InputError(given.where, "link '" + robot().linkName(owner.index) +
                                       "': a sphere file covers links of one mesh, box or cylinder only");
   }
@@ -174,13 +172,8 @@ SphereTree SpheresBackend::fileCoverOf(const SolidShape& shape, const BodyRef& o
     const Eigen::Vector3d c = to_part * Eigen::Vector3d(s.head<3>());
     spheres.emplace_back(c.x(), c.y(), c.z(), s.w());
   }
-  const auto& [triangles, extra] = *surface;
-  const SphereCover cover =
-      cachedSurfaceCover(triangles.vertices, triangles.triangles, budgetFor(diagonal(triangles)) - extra,
-                         kMaxVoxels, cache_, spheres);
-  file_added_[owner.index] = cover.spheres.size() - spheres.size();
-  SphereTree set = toSet(cover);
-  set.overestimate += extra;
+  SphereTree set = coverOf(shape, spheres);
+  file_added_[owner.index] = set.size() - spheres.size();
   return set;
 }
 
@@ -188,14 +181,14 @@ double SpheresBackend::budgetFor(double size) const {
   return derived_ ? std::min(max_overestimate_, kSizeFraction * size) : max_overestimate_;
 }
 
-SphereTree SpheresBackend::coverOf(const SolidShape& shape) const {
+SphereTree SpheresBackend::coverOf(const SolidShape& shape, const std::vector<Eigen::Vector4d>& given) const {
   if (const auto* s = std::get_if<Sphere>(&shape)) return toSet({{Eigen::Vector4d(0, 0, 0, s->radius)}, 0.0});
   if (const auto* c = std::get_if<Capsule>(&shape))
     return toSet(coverCapsule(c->radius, c->length, 0.5 * budgetFor(2.0 * c->radius + c->length)));
-  const auto [surface, extra] = *surfaceOf(shape);  // extra: how far the surface lies outside the shape
+  const auto [surface, extra] = surfaceOf(shape);  // extra: how far the surface lies outside the shape
   const double budget = budgetFor(diagonal(surface));
-  SphereTree set =
-      toSet(cachedSurfaceCover(surface.vertices, surface.triangles, budget - extra, kMaxVoxels, cache_));
+  SphereTree set = toSet(
+      cachedSurfaceCover(surface.vertices, surface.triangles, budget - extra, kMaxVoxels, cache_, given));
   set.overestimate += extra;
   return set;
 }

@@ -45,7 +45,9 @@ class SpheresBackend final : public PartBackend {
                     const Eigen::Isometry3d& pose_b) const override;
 
  private:
-  SphereTree coverOf(const SolidShape& shape) const;
+  /** The cover of a link solid; `given` spheres (a sphere file's, never for a sphere or a
+   *  capsule) are kept and completed (coverSurface()). */
+  SphereTree coverOf(const SolidShape& shape, const std::vector<Eigen::Vector4d>& given = {}) const;
   /** The sphere file's spheres of the owner's link, checked against its one solid. */
   SphereTree fileCoverOf(const SolidShape& shape, const BodyRef& owner);
   void readSphereFileParameter(const ParameterSet& parameters);
