@@ -2,7 +2,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
 
-add_library(varplan_bullet_backend STATIC bullet_backend.cpp)
+add_library(varplan_bullet_backend STATIC bullet_backend.cpp hull_reduction.cpp)
 target_include_directories(varplan_bullet_backend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(varplan_bullet_backend PUBLIC varplan_core PRIVATE PkgConfig::BULLET64 varplan_mesh_loader)
 set_target_properties(varplan_bullet_backend PROPERTIES CXX_VISIBILITY_PRESET hidden)

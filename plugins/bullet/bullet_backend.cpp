@@ -12,7 +12,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "hull_reduction.h"
 #include "mesh_loader.h"
 
 namespace varplan::bullet_backend {
@@ -35,28 +37,40 @@ btTransform toBullet(const Eigen::Isometry3d& pose) {
   return btTransform(basis, toBullet(pose.translation()));
 }
 
-std::unique_ptr<btConvexHullShape> hull(const std::vector<Eigen::Vector3d>& points, Aabb& box,
-                                        double& margin) {
-  for (const Eigen::Vector3d& p : points) box.extend(p);
+/** The exact hull of the points, its vertices among them. */
+std::vector<Eigen::Vector3d> hullVertices(const std::vector<Eigen::Vector3d>& points) {
   // Only the hull's vertices matter to GJK. Bullet's hull computer works on quantised
   // coordinates, so each vertex it keeps is mapped back to the nearest input point:
   // the shape is then the exact hull of the input.
   btConvexHullShape reducer;
   for (const Eigen::Vector3d& p : points) reducer.addPoint(toBullet(p), false);
   if (points.size() > 8) reducer.optimizeConvexHull();
-  auto shape = std::make_unique<btConvexHullShape>();
+  std::vector<Eigen::Vector3d> vertices;
   for (int i = 0; i < reducer.getNumPoints(); ++i) {
     const Eigen::Vector3d kept = toEigen(reducer.getUnscaledPoints()[i]);
-    const auto nearest =
-        std::min_element(points.begin(), points.end(), [&kept](const auto& x, const auto& y) {
-          return (x - kept).squaredNorm() < (y - kept).squaredNorm();
-        });
-    shape->addPoint(toBullet(*nearest), false);
+    vertices.push_back(*std::min_element(points.begin(), points.end(), [&kept](const auto& x, const auto& y) {
+      return (x - kept).squaredNorm() < (y - kept).squaredNorm();
+    }));
   }
+  return vertices;
+}
+
+/** A solid for the hull of `vertices` (all of `points` inside it), bounded by `box`. */
+std::unique_ptr<btConvexHullShape> hullShape(const std::vector<Eigen::Vector3d>& points,
+                                             const std::vector<Eigen::Vector3d>& vertices, Aabb& box,
+                                             double& margin) {
+  for (const Eigen::Vector3d& p : points) box.extend(p);
+  auto shape = std::make_unique<btConvexHullShape>();
+  for (const Eigen::Vector3d& v : vertices) shape->addPoint(toBullet(v), false);
   shape->recalcLocalAabb();
   margin = kHullMarginFraction * std::max((box.hi - box.lo).minCoeff(), 1e-9);
   shape->setMargin(margin);
   return shape;
+}
+
+std::unique_ptr<btConvexHullShape> hull(const std::vector<Eigen::Vector3d>& points, Aabb& box,
+                                        double& margin) {
+  return hullShape(points, hullVertices(points), box, margin);
 }
 
 /** The farthest point of a shape's margin-free core along a world direction. */
@@ -93,6 +107,8 @@ PairDistance gapAlong(const btConvexShape& a, double offset_a, const btTransform
 
 BulletBackend::BulletBackend(const RobotModel& robot, const World& world, const CollisionOptions& options)
     : PartBackend(robot, world, options) {
+  const ParameterSet& p = options.parameters;
+  coarse_tolerance_ = p.has("coarse_tolerance") ? p.getDouble("coarse_tolerance") : kDefaultCoarseTolerance;
   buildParts();
 }
 
@@ -130,7 +146,11 @@ Aabb BulletBackend::addGeometry(const SolidShape& shape) {
     solid.core_offset = c->radius;  // its core is the segment
     box = *primitiveBounds(*c);
   } else if (const auto* m = std::get_if<Mesh>(&shape)) {
-    solid.shape = hull(mesh::loadMesh(m->file, m->scale)->vertices, box, solid.outset);
+    const auto loaded = mesh::loadMesh(m->file, m->scale);
+    const std::vector<Eigen::Vector3d> vertices = hullVertices(loaded->vertices);
+    solid.shape = hullShape(loaded->vertices, vertices, box, solid.outset);
+    solid.coarse = coarseHull(vertices);
+    has_coarse_ = has_coarse_ || solid.coarse != nullptr;
   } else {
     solid.shape = hull(std::get<ConvexPrism>(shape).vertices, box, solid.outset);
   }
@@ -138,11 +158,41 @@ Aabb BulletBackend::addGeometry(const SolidShape& shape) {
   return box;
 }
 
+std::unique_ptr<BulletBackend::Solid> BulletBackend::coarseHull(
+    const std::vector<Eigen::Vector3d>& vertices) const {
+  const ReducedHull reduced = reduceHull(vertices, coarse_tolerance_);
+  // Worth a second query only where it leaves most of the vertices out.
+  if (2 * reduced.vertices.size() > vertices.size()) return nullptr;
+  auto coarse = std::make_unique<Solid>();
+  Aabb unused;
+  coarse->shape = hullShape(reduced.vertices, reduced.vertices, unused, coarse->outset);
+  coarse->core_offset = reduced.reach;  // the whole hull reaches no farther beyond the kept one
+  return coarse;
+}
+
 PairDistance BulletBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                                          const Eigen::Isometry3d& pose_b) const {
+  return solidDistance(solids_[std::size_t(geometry_a)], toBullet(pose_a), solids_[std::size_t(geometry_b)],
+                       toBullet(pose_b));
+}
+
+double BulletBackend::pairLowerBound(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                                     const Eigen::Isometry3d& pose_b) const {
   const Solid& a = solids_[std::size_t(geometry_a)];
   const Solid& b = solids_[std::size_t(geometry_b)];
-  const btTransform ta = toBullet(pose_a), tb = toBullet(pose_b);
+  if (!a.coarse && !b.coarse) return -std::numeric_limits<double>::infinity();
+  return solidDistance(a.coarse ? *a.coarse : a, toBullet(pose_a), b.coarse ? *b.coarse : b, toBullet(pose_b))
+      .distance;
+}
+
+bool BulletBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                                 const Eigen::Isometry3d& pose_b) const {
+  return pairLowerBound(geometry_a, pose_a, geometry_b, pose_b) <= 0.0 &&
+         pairDistance(geometry_a, pose_a, geometry_b, pose_b).distance <= 0.0;
+}
+
+PairDistance BulletBackend::solidDistance(const Solid& a, const btTransform& ta, const Solid& b,
+                                          const btTransform& tb) {
   PairDistance out;
   // Separated: GJK between the margin-free cores (btGjkPairDetector's GJK stops early on
   // long thin hulls, off by 1e-4 relative in tests here; btGjkEpa2's does not).
@@ -177,8 +227,8 @@ PairDistance BulletBackend::pairDistance(int geometry_a, const Eigen::Isometry3d
     out.distance = 0.0;
     out.depth_known = false;
     out.normal = Eigen::Vector3d::Zero();
-    out.point_a = pose_a.translation();
-    out.point_b = pose_b.translation();
+    out.point_a = toEigen(ta.getOrigin());
+    out.point_b = toEigen(tb.getOrigin());
     return out;
   }
   // Bullet: normal on B pointing to A, point on B's inflated solid; A's lies `distance` along it.

@@ -8,6 +8,7 @@
 #include "varplan/kit/spatial/part_backend.h"
 
 class btConvexShape;
+class btTransform;
 
 namespace varplan::bullet_backend {
 
@@ -18,12 +19,18 @@ namespace varplan::bullet_backend {
  * Boxes, convex prisms and meshes are btConvexHullShapes with a small margin outside
  * the hull (added back in EPA depths), so a hull's distance is exact. A mesh is
  * replaced by its convex hull: an approximation never farther than the mesh (so never
- * unsafe), reported by approximationOf(). Spheres and capsules are exact (their radius
- * is Bullet's margin). Cylinders have Bullet's edges rounded by their margin, which can
+ * unsafe), reported by approximationOf(). A mesh's hull also has a coarse hull, of the
+ * fewer vertices a hull within coarse_tolerance of it needs (reduceHull): its distance less
+ * that bound is a lower bound that is cheaper to compute, and settles the pairs that cannot
+ * be the closest, so the closest pair is still measured on the whole hull. Spheres and capsules are exact
+ * (their radius is Bullet's margin). Cylinders have Bullet's edges rounded by their margin, which can
  * overstate a depth by at most 0.42 margin; separated distances subtract sqrt(2) margins
  * from the core's, so they understate by at most that (1e-6 of the cylinder's size). */
 class BulletBackend final : public PartBackend {
  public:
+  /** collision_backend.bullet.coarse_tolerance's default (world units: 1 cm for a robot in metres). */
+  static constexpr double kDefaultCoarseTolerance = 1e-2;
+
   BulletBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);
   ~BulletBackend() override;
   std::string name() const override { return "bullet"; }
@@ -33,6 +40,11 @@ class BulletBackend final : public PartBackend {
   Aabb addGeometry(const SolidShape& shape) override;
   PairDistance pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                             const Eigen::Isometry3d& pose_b) const override;
+  bool hasPairLowerBounds() const override { return has_coarse_; }
+  double pairLowerBound(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                        const Eigen::Isometry3d& pose_b) const override;
+  bool pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                    const Eigen::Isometry3d& pose_b) const override;
 
  private:
   struct Solid {
@@ -42,8 +54,17 @@ class BulletBackend final : public PartBackend {
     /** How far the true solid reaches beyond Bullet's margin-free core (no more than this):
      *  a sphere's radius, a capsule's, sqrt(2) margins for a cylinder, 0 for a hull. */
     double core_offset = 0.0;
+    /** Fewer of a mesh hull's vertices, its core_offset how far the whole reaches beyond
+     *  them; null where that would not save much. */
+    std::unique_ptr<Solid> coarse;
   };
+  std::unique_ptr<Solid> coarseHull(const std::vector<Eigen::Vector3d>& vertices) const;
+  static PairDistance solidDistance(const Solid& a, const btTransform& ta, const Solid& b,
+                                    const btTransform& tb);
+
   std::vector<Solid> solids_;
+  double coarse_tolerance_ = kDefaultCoarseTolerance;
+  bool has_coarse_ = false;
 };
 
 }  // namespace varplan::bullet_backend

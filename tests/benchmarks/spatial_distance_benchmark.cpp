@@ -1,7 +1,7 @@
 // Cost of one distance query per 3D backend: the Panda (meshes) in a MotionBenchMaker
 // bookshelf scene (4 boxes, 3 cylinders), at collision-free random configurations. Backend 3
 // is spheres with VAMP's spherized Panda as its sphere file (completed where it leaves a mesh
-// uncovered).
+// uncovered); backend 4 is bullet without its coarse hulls (coarse_tolerance 0).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -33,6 +33,10 @@ struct PandaScene {
     with_file.parameters.set("sphere_file",
                              std::string(VARPLAN_SOURCE_DIR "/robots/panda/panda_spherized.urdf"), "");
     backends.push_back(registry.createCollisionBackend("spheres", *robot, world, with_file));
+    CollisionOptions exact_hulls;
+    exact_hulls.parameters = ParameterSet({ParameterSpec{"coarse_tolerance", 0.0, ""}},
+                                          "collision_backend.bullet");  // no coarse hulls
+    backends.push_back(registry.createCollisionBackend("bullet", *robot, world, exact_hulls));
     std::mt19937 rng(1);
     while (configurations.size() < 256) {
       Eigen::VectorXd q(robot->dof());
@@ -59,7 +63,7 @@ void BM_PandaDistance(benchmark::State& state) {
     benchmark::DoNotOptimize(backend.distance(scene().configurations[k++ % 256], gradient));
   }
 }
-BENCHMARK(BM_PandaDistance)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->ArgNames({"backend", "gradient"});
+BENCHMARK(BM_PandaDistance)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->ArgNames({"backend", "gradient"});
 
 void BM_PandaInCollision(benchmark::State& state) {
   const CollisionBackend& backend = *scene().backends[std::size_t(state.range(0))];
@@ -67,7 +71,7 @@ void BM_PandaInCollision(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(backend.inCollision(scene().configurations[k++ % 256]));
 }
-BENCHMARK(BM_PandaInCollision)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->ArgNames({"backend"});
+BENCHMARK(BM_PandaInCollision)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->ArgNames({"backend"});
 
 }  // namespace
 }  // namespace varplan::test

@@ -28,10 +28,12 @@ RobotPartIndex::RobotPartIndex(const RobotModel& robot, const std::function<int(
 DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vector<Aabb>& obstacle_boxes,
                            const std::vector<std::pair<int, int>>& self_pairs, double padding,
                            const std::function<DistanceResult(const CandidatePair&, double best)>& exact,
-                           double stop_at, double ignore_above) {
+                           double stop_at, double ignore_above,
+                           const std::function<double(const CandidatePair&)>& refine) {
   struct Bounded {
     double lower;
     CandidatePair pair;
+    bool refined = false;
   };
   thread_local std::vector<Bounded> candidates;
   candidates.clear();
@@ -54,10 +56,18 @@ DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vect
   std::make_heap(candidates.begin(), candidates.end(), later);
   DistanceResult best;
   best.distance = std::numeric_limits<double>::infinity();
-  for (auto end = candidates.end(); end != candidates.begin(); --end) {
+  auto end = candidates.end();  // the heap is [begin, end)
+  while (end != candidates.begin()) {
     std::pop_heap(candidates.begin(), end, later);
-    const Bounded& candidate = *(end - 1);
+    Bounded& candidate = *(end - 1);
     if (candidate.lower >= best.distance) break;
+    if (refine && !candidate.refined) {
+      candidate.lower = std::max(candidate.lower, refine(candidate.pair));
+      candidate.refined = true;
+      std::push_heap(candidates.begin(), end, later);
+      continue;
+    }
+    --end;
     DistanceResult result = exact(candidate.pair, best.distance);
     if (result.distance < best.distance) best = std::move(result);
     if (best.distance <= stop_at) break;

@@ -85,24 +85,38 @@ DistanceResult PartBackend::query(const std::vector<Eigen::Isometry3d>& link_pos
   thread_local std::vector<Aabb> boxes;
   poseRobotParts(link_poses, poses, boxes);
   const double padding = options().padding;
-  auto exact = [&](const CandidatePair& pair, double best) {
-    const Placed& a = robot_parts_[std::size_t(pair.a)];
+  struct Posed {
+    const Placed& a;
+    const Placed& b;
+    const Eigen::Isometry3d& pose_a;
+    const Eigen::Isometry3d& pose_b;
+    double pad;
+  };
+  auto posed = [&](const CandidatePair& pair) {
     const Placed& b = pair.self ? robot_parts_[std::size_t(pair.b)] : obstacle_parts_[std::size_t(pair.b)];
-    const Eigen::Isometry3d& pose_b = pair.self ? poses[std::size_t(pair.b)] : b.pose;
-    const double pad = (pair.self ? 2.0 : 1.0) * padding;
-    const PairDistance d =
-        pairDistanceBelow(a.geometry, poses[std::size_t(pair.a)], b.geometry, pose_b, best + pad);
+    return Posed{robot_parts_[std::size_t(pair.a)], b, poses[std::size_t(pair.a)],
+                 pair.self ? poses[std::size_t(pair.b)] : b.pose, (pair.self ? 2.0 : 1.0) * padding};
+  };
+  auto exact = [&](const CandidatePair& pair, double best) {
+    const Posed p = posed(pair);
+    const PairDistance d = pairDistanceBelow(p.a.geometry, p.pose_a, p.b.geometry, p.pose_b, best + p.pad);
     DistanceResult result;
-    result.distance = d.distance - pad;
+    result.distance = d.distance - p.pad;
     result.depth_known = d.depth_known;
-    result.body_a = a.owner;
-    result.body_b = b.owner;
+    result.body_a = p.a.owner;
+    result.body_b = p.b.owner;
     result.point_a = d.point_a;
     result.point_b = d.point_b;
     result.normal = d.normal;
     return result;
   };
-  return closestPair(boxes, obstacle_boxes_, self_pairs_, padding, exact, stop_at, ignore_above);
+  auto lower = [&](const CandidatePair& pair) {
+    const Posed p = posed(pair);
+    return pairLowerBound(p.a.geometry, p.pose_a, p.b.geometry, p.pose_b) - p.pad;
+  };
+  const std::function<double(const CandidatePair&)> refine =
+      hasPairLowerBounds() ? std::function<double(const CandidatePair&)>(lower) : nullptr;
+  return closestPair(boxes, obstacle_boxes_, self_pairs_, padding, exact, stop_at, ignore_above, refine);
 }
 
 DistanceResult PartBackend::doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const {

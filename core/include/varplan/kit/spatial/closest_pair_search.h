@@ -43,11 +43,17 @@ struct CandidatePair {
  * Pairs are visited in increasing order of their box gap (less the padding); the search
  * stops when the next gap is no smaller than the best distance, or when the best is at
  * or below stop_at; pairs whose gap exceeds ignore_above are never visited. The result
- * has distance +inf when no pair was visited. */
+ * has distance +inf when no pair was visited.
+ *
+ * `refine(pair)`, when given, is a cheaper lower bound of the padded distance than exact()
+ * (of coarser geometry, say): a pair that reaches the front of the queue is first given
+ * the larger of its two bounds and queued again, and gets its exact query only if it is
+ * still in front, so pairs that the finer bound rules out never get one. */
 DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vector<Aabb>& obstacle_boxes,
                            const std::vector<std::pair<int, int>>& self_pairs, double padding,
                            const std::function<DistanceResult(const CandidatePair&, double best)>& exact,
                            double stop_at = -std::numeric_limits<double>::infinity(),
-                           double ignore_above = std::numeric_limits<double>::infinity());
+                           double ignore_above = std::numeric_limits<double>::infinity(),
+                           const std::function<double(const CandidatePair&)>& refine = nullptr);
 
 }  // namespace varplan

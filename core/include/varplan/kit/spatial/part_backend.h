@@ -3,6 +3,7 @@
  * \brief The shared frame of the 3D backends: bodies as solid parts, a box broad phase,
  *  and one exact query per pair that each backend supplies.
  */
+#include <limits>
 #include <variant>
 #include <vector>
 
@@ -69,6 +70,15 @@ class PartBackend : public CollisionBackend {
                                          const Eigen::Isometry3d& pose_b, double bound) const {
     (void)bound;
     return pairDistance(geometry_a, pose_a, geometry_b, pose_b);
+  }
+  /** \brief Whether pairLowerBound() is worth calling (a backend with coarse geometry). */
+  virtual bool hasPairLowerBounds() const { return false; }
+  /** \brief A lower bound of pairDistance() cheaper than it, or -inf: the pair search
+   *  queries a pair exactly only when this bound leaves it a candidate for the closest. */
+  virtual double pairLowerBound(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                                const Eigen::Isometry3d& pose_b) const {
+    (void)geometry_a, (void)pose_a, (void)geometry_b, (void)pose_b;
+    return -std::numeric_limits<double>::infinity();
   }
   /** \brief Whether two stored geometries touch or overlap (unpadded); by default from
    *  pairDistance(), which backends with a cheaper boolean test override. */
