@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "hull_reduction.h"
 #include "mesh_loader.h"
@@ -24,6 +25,8 @@ namespace {
 // (hulls) or bounded (cylinders).
 constexpr double kHullMarginFraction = 1e-3;
 constexpr double kCylinderMarginFraction = 1e-6;
+constexpr int kGjkStarts = 3;
+constexpr double kGjkSlack = 0.01;
 
 btVector3 toBullet(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
@@ -88,6 +91,40 @@ Eigen::Vector3d support(const btConvexShape& shape, const btTransform& pose,
 double separationAlong(const btConvexShape& a, const btTransform& ta, const btConvexShape& b,
                        const btTransform& tb, const Eigen::Vector3d& n) {
   return n.dot(support(a, ta, -n)) - n.dot(support(b, tb, n));
+}
+
+/** GJK's witnesses between two margin-free cores, and a lower bound of their distance. */
+struct CoreGap {
+  Eigen::Vector3d wa, wb;
+  Eigen::Vector3d normal;  ///< from b to a
+  double lower = 0.0;      ///< GJK's distance is an upper bound; the gap along its direction a lower one
+};
+
+/** GJK between the cores, or nothing when it finds them overlapping. Bullet's GJK now and then
+ *  stops with witnesses whose direction barely separates the cores (a gap of 2.6e-6 where
+ *  fcl measured 0.0216, the Panda's hand against a box on a MotionBenchMaker table_under_pick
+ *  path); started again from that direction it converges. Up to kGjkStarts runs while the two
+ *  bounds differ by more than kGjkSlack of the distance; the best lower bound is kept. */
+std::optional<CoreGap> coreGap(const btConvexShape& a, const btTransform& ta, const btConvexShape& b,
+                               const btTransform& tb) {
+  btVector3 guess = ta.getOrigin() - tb.getOrigin();
+  std::optional<CoreGap> best;
+  for (int start = 0; start < kGjkStarts; ++start) {
+    btGjkEpaSolver2::sResults core;
+    if (!btGjkEpaSolver2::Distance(&a, ta, &b, tb, guess, core)) break;
+    CoreGap gap;
+    gap.wa = toEigen(core.witnesses[0]);
+    gap.wb = toEigen(core.witnesses[1]);
+    const Eigen::Vector3d between = gap.wa - gap.wb;
+    gap.normal = between.norm() > 0.0 ? Eigen::Vector3d(between.normalized()) : Eigen::Vector3d::Zero();
+    gap.lower = gap.normal.isZero()
+                    ? core.distance
+                    : std::min<double>(core.distance, separationAlong(a, ta, b, tb, gap.normal));
+    if (!best || gap.lower > best->lower) best = gap;
+    if (gap.normal.isZero() || core.distance - gap.lower <= kGjkSlack * core.distance) break;
+    guess = toBullet(gap.normal);
+  }
+  return best;
 }
 
 /** The gap along `normal` (from b to a) between true solids that reach `offset_a` and
@@ -196,21 +233,12 @@ PairDistance BulletBackend::solidDistance(const Solid& a, const btTransform& ta,
   PairDistance out;
   // Separated: GJK between the margin-free cores (btGjkPairDetector's GJK stops early on
   // long thin hulls, off by 1e-4 relative in tests here; btGjkEpa2's does not).
-  btGjkEpaSolver2::sResults core;
-  if (btGjkEpaSolver2::Distance(a.shape.get(), ta, b.shape.get(), tb, ta.getOrigin() - tb.getOrigin(),
-                                core)) {
-    const Eigen::Vector3d wa = toEigen(core.witnesses[0]), wb = toEigen(core.witnesses[1]);
-    const Eigen::Vector3d gap = wa - wb;
-    out.normal = gap.norm() > 0.0 ? Eigen::Vector3d(gap.normalized()) : Eigen::Vector3d::Zero();
-    // GJK's distance is an upper bound; the gap along its direction is a lower one.
-    const double core_distance =
-        out.normal.isZero()
-            ? core.distance
-            : std::min<double>(core.distance, separationAlong(*a.shape, ta, *b.shape, tb, out.normal));
-    out.distance = core_distance - a.core_offset - b.core_offset;
+  if (const std::optional<CoreGap> gap = coreGap(*a.shape, ta, *b.shape, tb)) {
+    out.normal = gap->normal;
+    out.distance = gap->lower - a.core_offset - b.core_offset;
     if (out.distance > 0.0) {
-      out.point_a = wa - a.core_offset * out.normal;
-      out.point_b = wb + b.core_offset * out.normal;
+      out.point_a = gap->wa - a.core_offset * out.normal;
+      out.point_b = gap->wb + b.core_offset * out.normal;
       return out;
     }
   }

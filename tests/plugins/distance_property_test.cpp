@@ -222,5 +222,22 @@ TEST(SpatialDistanceProperty, BulletSeparatesTheHandWhereGjkStoppedEarly) {
   EXPECT_FALSE(bullet->inCollision(q));
 }
 
+/** A configuration on a shortcut of MotionBenchMaker's table_under_pick 0001 where bullet's GJK
+ *  stopped with witnesses whose direction barely separated the hand's hull from a box: the gap
+ *  along it, the query's lower bound, read 2.6e-6 m where fcl measures 0.0216, and the shortened
+ *  path was reported at 8 mm. Started again from that direction GJK converges. */
+TEST(SpatialDistanceProperty, BulletRestartsGjkWhoseWitnessesBarelySeparate) {
+  const MbmScene scene = loadMbmScene(installedPlugins(), "panda", "table_under_pick_panda", "0001");
+  const auto fcl = installedPlugins().createCollisionBackend("fcl", *scene.robot, scene.world, {});
+  const auto bullet = installedPlugins().createCollisionBackend("bullet", *scene.robot, scene.world, {});
+  Eigen::VectorXd q(7);
+  q << -2.510376035717071, -1.5858696840592266, -0.57504649884226589, -1.1047667921153939, 0.51502352809939,
+      3.3593305644198339, 1.0510320919935077;
+  const double exact = fcl->distance(q).distance, hulls = bullet->distance(q).distance;
+  EXPECT_NEAR(exact, 0.02157, 1e-4) << fcl->describe(fcl->distance(q));
+  EXPECT_GT(hulls, 0.99 * exact) << bullet->describe(bullet->distance(q));
+  EXPECT_LE(hulls, exact + 1e-6);
+}
+
 }  // namespace
 }  // namespace varplan::test
