@@ -8,9 +8,9 @@
 namespace varplan::shortcut {
 namespace {
 
-constexpr std::int64_t kDefaultMaxFailures = 0;
-constexpr double kMinGain = 1e-3;  // a shortcut must save this share of the path's length  // 0: derived from
-                                   // the path (see shortcutParameters)
+constexpr std::int64_t kDefaultMaxFailures = 0;  // 0: derived from the path (see shortcutParameters)
+constexpr double kCertifiedShare = 0.9;          // of the clearance a new segment keeps, proved
+constexpr double kMinGain = 1e-3;                // a shortcut must save this share of the path's length
 
 /** The path with each vertex's clearance, so that tests of new segments reuse them. */
 struct Vertices {
@@ -51,8 +51,9 @@ class Shortcutter {
     // Never below the floor: a shortcut that grazes an obstacle is unsafe, and certifying it
     // costs ever finer bisection (an SBL seed shortened to contact took 30 s on six links).
     const double keep = std::max(std::min(request_.clearance, replaced), floor_);
-    if (std::min(da, db) <= keep) return false;
-    return checker_.segmentFree(a, da, b, db, keep);
+    // Proving a segment that keeps `keep` by a hair costs sweep / hair evaluations: every
+    // sample keeps it, the proof asks for a share of it (never below the floor).
+    return checker_.segmentKeeps(a, da, b, db, keep, std::max(kCertifiedShare * keep, floor_));
   }
 
   /** From each vertex, the farthest later vertex it reaches in a straight certified segment. */

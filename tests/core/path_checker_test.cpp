@@ -73,6 +73,33 @@ TEST_F(PathCheckerTest, AgreesWithTheIndependentCheckOnRandomSegments) {
   EXPECT_GT(blocked, 10);
 }
 
+/** segmentKeeps: samples above `sampled`, the proof above `certified`. On the folded-elbow
+ *  segment (least distance m): every sample keeps 0.99 m, proved above 0.9 m; asked to sample
+ *  above 1.5 m it must refuse, since the proof above 0.9 m refines the pieces near the minimum
+ *  below 0.2 m / R while d stays under 1.5 m over a width of at least m / R (Lipschitz). */
+TEST_F(PathCheckerTest, SegmentKeepsSamplesAboveOneLevelAndProvesAnother) {
+  const Eigen::Vector2d a(0, deg(100)), b(deg(90), deg(100));
+  const double m = checker_->segmentDistance(a, b).lower_bound;
+  ASSERT_GT(m, 0.1);
+  const double da = checker_->distance(a), db = checker_->distance(b);
+  EXPECT_TRUE(checker_->segmentKeeps(a, da, b, db, 0.99 * m, 0.9 * m));
+  EXPECT_FALSE(checker_->segmentKeeps(a, da, b, db, 1.5 * m, 0.9 * m));
+  EXPECT_FALSE(checker_->segmentFree(a, da, b, db, 1.01 * m + PathChecker::kAbsTolerance));
+  EXPECT_THROW(checker_->segmentKeeps(a, da, b, db, 0.5 * m, 0.6 * m), std::invalid_argument);
+}
+
+TEST_F(PathCheckerTest, PathDistanceStopsRefiningAtEnough) {
+  const Path path{Eigen::Vector2d(0, deg(100)), Eigen::Vector2d(deg(45), deg(100)),
+                  Eigen::Vector2d(deg(90), deg(100))};
+  const double least = checker_->pathDistance(path).lower_bound;
+  const double enough = 0.5 * least;
+  const ContinuousDistance capped = checker_->pathDistance(path, enough);
+  EXPECT_LE(capped.lower_bound, least + 1e-12);
+  EXPECT_GE(capped.lower_bound,
+            enough - std::max(PathChecker::kAbsTolerance, PathChecker::kRelTolerance * enough));
+  EXPECT_LT(capped.evaluations, checker_->pathDistance(path).evaluations);
+}
+
 TEST_F(PathCheckerTest, PathDistanceIsTheLeastOverSegments) {
   const Path path{Eigen::Vector2d(0, deg(100)), Eigen::Vector2d(deg(45), deg(100)),
                   Eigen::Vector2d(deg(90), deg(100))};

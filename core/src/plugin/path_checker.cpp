@@ -55,7 +55,13 @@ bool PathChecker::segmentFree(const Configuration& a, const Configuration& b) co
 
 bool PathChecker::segmentFree(const Configuration& a, double da, const Configuration& b, double db,
                               double clearance) const {
-  if (da <= clearance || db <= clearance || stop_.shouldStop()) return false;
+  return segmentKeeps(a, da, b, db, clearance, clearance);
+}
+
+bool PathChecker::segmentKeeps(const Configuration& a, double da, const Configuration& b, double db,
+                               double sampled, double certified) const {
+  if (!(certified <= sampled)) throw std::invalid_argument("PathChecker::segmentKeeps: certified > sampled");
+  if (da <= sampled || db <= sampled || stop_.shouldStop()) return false;
   const double rate = sweepRate(a, b);
   // First in, first out: every midpoint of one level before the next (bisection order).
   std::deque<Interval> pending{{0.0, da, 1.0, db}};
@@ -63,16 +69,16 @@ bool PathChecker::segmentFree(const Configuration& a, double da, const Configura
   while (!pending.empty()) {
     const Interval piece = pending.front();
     pending.pop_front();
-    if (piece.lowerBound(rate) > clearance) continue;
+    if (piece.lowerBound(rate) > certified) continue;
     // A piece that sweeps less than the certification tolerance and is still unresolved
-    // comes within that tolerance of the clearance: refuse it rather than refine without
+    // comes within that tolerance of the certified clearance: refuse it rather than refine without
     // end (a grazing segment otherwise costs sweep / distance evaluations).
     if (rate * (piece.t1 - piece.t0) < kAbsTolerance) return false;
     if (++evaluations > kMaxEvaluationsPerSegment) return false;  // not certifiable: refuse
     if (outOfTime(evaluations)) return false;
     const double tm = 0.5 * (piece.t0 + piece.t1);
     const double dm = distance(a + tm * (b - a));
-    if (dm <= clearance) return false;
+    if (dm <= sampled) return false;
     pending.push_back({piece.t0, piece.d0, tm, dm});
     pending.push_back({tm, dm, piece.t1, piece.d1});
   }
@@ -133,6 +139,10 @@ ContinuousDistance PathChecker::segmentDistance(const Configuration& a, double d
 }
 
 ContinuousDistance PathChecker::pathDistance(const Path& path) const {
+  return pathDistance(path, std::numeric_limits<double>::infinity());
+}
+
+ContinuousDistance PathChecker::pathDistance(const Path& path, double enough) const {
   if (path.empty()) throw std::invalid_argument("PathChecker::pathDistance: empty path");
   ContinuousDistance best;
   if (path.size() == 1) {
@@ -144,7 +154,7 @@ ContinuousDistance PathChecker::pathDistance(const Path& path) const {
   best.lower_bound = best.upper_bound = std::numeric_limits<double>::infinity();
   // Every vertex first: the least of them bounds how far any segment needs refining.
   std::vector<double> distances(path.size());
-  double known_upper = std::numeric_limits<double>::infinity();
+  double known_upper = enough;
   for (std::size_t k = 0; k < path.size(); ++k) {
     distances[k] = distance(path[k]);
     known_upper = std::min(known_upper, distances[k]);

@@ -52,6 +52,12 @@ class PathChecker {
    *  comes within kAbsTolerance of the clearance may be refused (it is not certified). */
   bool segmentFree(const Configuration& a, double da, const Configuration& b, double db,
                    double clearance = 0.0) const;
+  /** \brief Same, with a margin for the proof: every distance sampled stays above `sampled`
+   *  and the whole segment is certified above `certified` (<= sampled). A segment that
+   *  keeps `sampled` by a hair then costs no finer bisection than one that keeps
+   *  `certified` by sampled - certified. */
+  bool segmentKeeps(const Configuration& a, double da, const Configuration& b, double db, double sampled,
+                    double certified) const;
 
   /** \brief Least distance along the segment, certified within
    *  max(abs_tolerance, rel_tolerance * |minimum|); stops early on a collision. */
@@ -62,6 +68,9 @@ class PathChecker {
                                      double known_upper) const;
   /** \brief Least distance along the whole continuous path (every point and segment). */
   ContinuousDistance pathDistance(const Path& path) const;
+  /** \brief Same, refined only to within tolerance of `enough` where the path keeps it: a
+   *  caller that needs min(least distance, enough) gets a certified bound of that cheaply. */
+  ContinuousDistance pathDistance(const Path& path, double enough) const;
   /** \brief Whether every point is within limits and the whole continuous path is free
    *  (its distance certified above `clearance`, zero by default). */
   bool pathFree(const Path& path, double clearance = 0.0) const;
