@@ -1,5 +1,6 @@
 // The optimisation stages of the pipeline: the relaxation from a certified seed, and the
 // smooth penalty from a guess that may collide.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -106,9 +107,11 @@ void optimizeStage(const Problem& problem, const PluginRegistry& registry, const
   // What the optimiser starts from: the seed, or its shortened form.
   const PathSummary input = result.shortened ? *result.shortened : *result.seed;
   const auto start = std::chrono::steady_clock::now();
+  VariationalSettings settings = variationalSettings(problem, *scene.robot, seed_path, result);
+  settings.seed_clearance = input.min_distance;  // certified when it was summarised
   const OptimizationOutcome outcome =
-      optimizePath(*scene.checker, seed_path, variationalSettings(problem, *scene.robot, seed_path, result),
-                   *solver, resolved.solver_parameters, relaxationOptions(problem, options));
+      optimizePath(*scene.checker, seed_path, settings, *solver, resolved.solver_parameters,
+                   relaxationOptions(problem, options));
   const double seconds = secondsSince(start);
   OptimizationSummary& optimized = result.optimized;
   optimized.ran = true;
@@ -116,8 +119,11 @@ void optimizeStage(const Problem& problem, const PluginRegistry& registry, const
   optimized.converged = outcome.solver.stopped_by == BvpStop::Converged;
   optimized.stopped_by = toString(outcome.solver.stopped_by);
   const bool moved = optimized.iterations > 0;
-  const bool certified = moved && scene.checker->pathFree(outcome.path);
-  if (certified) optimized.path = summarise(problem, scene, outcome.path, seconds);
+  // A positive certified least distance and every point within the limits: the path is free.
+  if (moved) optimized.path = summarise(problem, scene, outcome.path, seconds);
+  const bool certified = moved && optimized.path.min_distance > 0.0 &&
+                         std::all_of(outcome.path.begin(), outcome.path.end(),
+                                     [&](const Configuration& q) { return scene.robot->withinLimits(q); });
   const bool improved = certified && isImprovement(optimized.path, input);
   if (!improved) {
     optimized.path = input;  // the input's own (certified) summary

@@ -65,10 +65,13 @@ Path pushOut(const PathChecker& checker, const Path& mesh_path, VariationalSetti
 }
 
 /** The relaxation's floor: min(path clearance, peak-force distance) less the certification
- *  tolerance, and with a clearance to keep, less kFloorSlack of it. */
-double relaxationFloor(const PathChecker& checker, const Path& path, const VariationalSettings& settings) {
-  const double reference =
-      std::min(checker.pathDistance(path).lower_bound, peakForceDistance(settings.c2, settings.d0));
+ *  tolerance, and with a clearance to keep, less kFloorSlack of it. `clearance`: the path's
+ *  certified least distance if known, else NaN. */
+double relaxationFloor(const PathChecker& checker, const Path& path, double clearance,
+                       const VariationalSettings& settings) {
+  const double peak = peakForceDistance(settings.c2, settings.d0);
+  if (std::isnan(clearance)) clearance = checker.pathDistance(path, peak).lower_bound;
+  const double reference = std::min(clearance, peak);
   const double slack = settings.clearance > 0.0 ? kFloorSlack * reference : 0.0;
   return std::max(0.0, reference - slack - PathChecker::kAbsTolerance);
 }
@@ -205,15 +208,19 @@ OptimizationOutcome optimizePath(const PathChecker& checker, const Path& seed,
   if (settings.mesh_points > 0 && static_cast<std::size_t>(settings.mesh_points) != seed.size()) {
     mesh_path = resamplePath(seed, static_cast<std::size_t>(settings.mesh_points));
   }
+  // Resampled onto the seed's own segments, the mesh path is the same curve as the seed.
+  double clearance =
+      mesh_path.size() >= seed.size() ? settings.seed_clearance : std::numeric_limits<double>::quiet_NaN();
   OptimizationOutcome outcome;
   if (settings.clearance > 0.0) {
-    const double seed_floor =
-        std::max(0.0, checker.pathDistance(mesh_path).lower_bound - PathChecker::kAbsTolerance);
+    if (std::isnan(clearance)) clearance = checker.pathDistance(mesh_path).lower_bound;
+    const double seed_floor = std::max(0.0, clearance - PathChecker::kAbsTolerance);
     mesh_path = pushOut(checker, mesh_path, settings, solver, solver_parameters, options, seed_floor,
                         outcome.push_out_iterations);
+    if (outcome.push_out_iterations > 0) clearance = std::numeric_limits<double>::quiet_NaN();
   }
   const VariationalBvp problem(checker, settings, uniformParameters(mesh_path.size()),
-                               relaxationFloor(checker, mesh_path, settings));
+                               relaxationFloor(checker, mesh_path, clearance, settings));
   if (record_history) {
     auto user = options.on_iterate;
     options.on_iterate = [&outcome, &problem, user](int iteration, const Eigen::MatrixXd& Z) {

@@ -7,6 +7,7 @@
  * first-order system z = (q, Y), dz/du = (Y, -W^-1 dP/dq) (eqs. 8-9). The `penalty`
  * formulation is the minimiser of the integral of K + P instead: W q'' = +dP/dq.
  */
+#include <limits>
 #include <vector>
 
 #include "varplan/pipeline/method.h"
@@ -44,6 +45,9 @@ struct VariationalSettings {
   int mesh_points = 0;  ///< 0: the seed's points
   /** World units: optimizePath() first pushes the points within it outward (0: no push-out). */
   double clearance = 0.0;
+  /** The seed's certified least distance when the caller has it (PathSummary::min_distance),
+   *  so that optimizePath() need not measure it again; NaN: measured there. */
+  double seed_clearance = std::numeric_limits<double>::quiet_NaN();
   /** Iterates must stay certified free above the floor; false lets the smooth penalty start
    *  from a colliding guess (optimizeFromGuess). */
   bool free_iterates = true;
