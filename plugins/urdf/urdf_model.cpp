@@ -86,6 +86,28 @@ std::vector<Eigen::Isometry3d> UrdfModel::linkPoses(const Configuration& q) cons
   return poses;
 }
 
+Eigen::VectorXd UrdfModel::sweepBoundsAt(const std::vector<Eigen::Isometry3d>& poses) const {
+  Eigen::VectorXd bounds = Eigen::VectorXd::Zero(dof());
+  for (int j = 0; j < dof(); ++j) {
+    if (spec_.joints[std::size_t(j)].kind == JointKind::Prismatic) bounds[j] = 1.0;
+  }
+  // A revolute joint moves a point at its distance from the axis per radian; a link's bodies
+  // lie within body_radius of its frame origin.
+  for (std::size_t link = 0; link < spec_.links.size(); ++link) {
+    if (spec_.links[link].bodies.empty()) continue;
+    for (int mover : moving_joints_[link]) {
+      const LinkNode& node = spec_.links[std::size_t(mover)];
+      if (node.kind != JointKind::Revolute) continue;
+      const Eigen::Isometry3d& frame = poses[std::size_t(mover)];  // the joint frame after its motion
+      const Eigen::Vector3d axis = frame.linear() * node.axis;
+      const Eigen::Vector3d offset = poses[link].translation() - frame.translation();
+      const double from_axis = (offset - offset.dot(axis) * axis).norm() + spec_.body_radius[link];
+      bounds[node.joint] = std::max(bounds[node.joint], from_axis);
+    }
+  }
+  return bounds.cwiseMin(sweep_);
+}
+
 Eigen::Matrix3Xd UrdfModel::pointJacobian(const Configuration& q, int link,
                                           const Eigen::Vector3d& point) const {
   Eigen::Matrix3Xd jacobian = Eigen::Matrix3Xd::Zero(3, dof());

@@ -64,6 +64,7 @@ class UrdfModel final : public RobotModel {
                                  const Eigen::Vector3d& point) const override;
   const std::vector<std::pair<int, int>>& selfCollisionPairs() const override { return self_pairs_; }
   Eigen::VectorXd sweepBounds() const override { return sweep_; }
+  Eigen::VectorXd sweepBoundsAt(const std::vector<Eigen::Isometry3d>& link_poses) const override;
   bool isPlanar() const override { return false; }
 
   const TreeSpec& spec() const { return spec_; }

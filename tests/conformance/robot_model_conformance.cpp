@@ -3,6 +3,7 @@
 #include <map>
 
 #include "conformance/conformance.h"
+#include "mesh_loader.h"
 #include "support/finite_difference.h"
 #include "varplan/kit/spatial/bounding_box.h"
 
@@ -84,9 +85,13 @@ TEST_P(RobotModelConformance, PointJacobiansMatchFiniteDifferencesOfTheKinematic
   }
 }
 
-/** Points of a body in its link's frame: the corners of a primitive's box, a mesh's origin. */
+/** Points of a body in its link's frame: the corners of a primitive's box, a mesh's vertices. */
 std::vector<Eigen::Vector3d> bodyPoints(const Body& body) {
   std::vector<Eigen::Vector3d> points{body.pose.translation()};
+  if (const auto* mesh = std::get_if<Mesh>(&body.shape)) {
+    for (const Eigen::Vector3d& v : mesh::loadMesh(mesh->file, mesh->scale)->vertices)
+      points.push_back(body.pose * v);
+  }
   const std::optional<Aabb> box = primitiveBounds(body.shape);
   if (!box) return points;
   for (int corner = 0; corner < 8; ++corner) {
@@ -117,6 +122,34 @@ TEST_P(RobotModelConformance, SweepBoundsCoverTheMotionOfBodyPoints) {
           }
         }
       }
+    }
+  }
+}
+
+/** sweepBoundsAt(q) bounds every body point's speed at q (finite differences of its motion),
+ *  is no more than sweepBounds(), and changes between two configurations by no more than the
+ *  global sweep between them: what PathChecker's per-piece rates rest on. */
+TEST_P(RobotModelConformance, SweepBoundsAtAConfigurationCoverItsMotionAndChangeNoFasterThanTheSweep) {
+  std::mt19937 rng(13);
+  for (const auto& robot : robots()) {
+    const Eigen::VectorXd r = robot->sweepBounds();
+    for (int sample = 0; sample < 20; ++sample) {
+      const Configuration q = randomConfiguration(*robot, rng), q2 = randomConfiguration(*robot, rng);
+      const Eigen::VectorXd dq = (q2 - q).normalized();
+      const std::vector<Eigen::Isometry3d> at = robot->linkPoses(q), near = robot->linkPoses(q + 1e-7 * dq);
+      const Eigen::VectorXd rho = robot->sweepBoundsAt(at);
+      ASSERT_TRUE((rho.array() >= 0.0).all() && (rho.array() <= r.array() + 1e-12).all()) << rho.transpose();
+      const double bound = rho.dot(dq.cwiseAbs());
+      for (int link = 0; link < robot->linkCount(); ++link) {
+        for (const Body& body : robot->linkBodies(link)) {
+          for (const Eigen::Vector3d& p : bodyPoints(body)) {
+            const double speed = (near[std::size_t(link)] * p - at[std::size_t(link)] * p).norm() / 1e-7;
+            ASSERT_LE(speed, bound * (1 + 1e-5) + 1e-9) << robot->linkName(link) << " at " << q.transpose();
+          }
+        }
+      }
+      const Eigen::VectorXd rho2 = robot->sweepBoundsAt(robot->linkPoses(q2));
+      ASSERT_LE((rho2 - rho).cwiseAbs().maxCoeff(), r.dot((q2 - q).cwiseAbs()) + 1e-12);
     }
   }
 }

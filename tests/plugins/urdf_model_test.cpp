@@ -2,7 +2,9 @@
 // which pairs are checked, tip links, and positioned errors for broken files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include "support/finite_difference.h"
@@ -122,6 +124,30 @@ TEST(UrdfModel, SweepBoundsCoverTheMotionOfEveryBodyPoint) {
       }
     }
   }
+}
+
+/** On the Panda, sweepBoundsAt (tested for every robot model in the conformance suite) is
+ *  well below the global bounds: a bent arm sweeps less than a stretched one. */
+TEST(UrdfModel, SweepBoundsAtAConfigurationAreBelowTheGlobalOnesOnThePanda) {
+  RobotSource source;
+  source.file = VARPLAN_SOURCE_DIR "/robots/panda/panda.urdf";
+  source.srdf = VARPLAN_SOURCE_DIR "/robots/panda/panda.srdf";
+  const auto robot = urdf::loadUrdf(source);
+  const Eigen::VectorXd r = robot->sweepBounds();
+  std::mt19937 rng(12);
+  std::vector<double> shares;
+  for (int s = 0; s < 101; ++s) {
+    Eigen::VectorXd q(7), dq(7);
+    for (int j = 0; j < 7; ++j) {
+      q[j] =
+          std::uniform_real_distribution<double>(robot->jointLimit(j).lower, robot->jointLimit(j).upper)(rng);
+      dq[j] = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    }
+    shares.push_back(robot->sweepBoundsAt(robot->linkPoses(q)).dot(dq) / r.dot(dq));
+  }
+  std::nth_element(shares.begin(), shares.begin() + 50, shares.end());
+  std::cout << "Panda: the local sweep rate is a median " << shares[50] << " of the global one\n";
+  EXPECT_LT(shares[50], 0.9);
 }
 
 TEST(UrdfModel, AdjacentAndRigidPairsAreSkippedAndAllowedPairsToo) {

@@ -8,11 +8,25 @@
 namespace varplan {
 namespace {
 
-/** A piece [t0, t1] of a segment with the distances at its ends. */
+/** How fast a segment a -> b sweeps, per unit of t: `segment` = sum_j r_j |dq_j| with the
+ *  robot's global bounds; `travel` = sum_j |dq_j|. */
+struct SegmentRates {
+  double segment;
+  double travel;
+};
+
+/** A piece [t0, t1] of a segment with the distances at its ends and the local sweep rates
+ *  there (sum_j rho_j(q) |dq_j|, RobotModel::sweepBoundsAt). */
 struct Interval {
-  double t0, d0, t1, d1;
-  double lowerBound(double rate) const {
-    const double bound = 0.5 * (d0 + d1 - rate * (t1 - t0));
+  double t0, d0, s0, t1, d1, s1;
+  /** rho_j changes along the segment no faster than rates.segment, so over the piece it stays
+   *  below (rho_j(t0) + rho_j(t1) + segment h) / 2, and so does the piece's rate, summed. */
+  double rate(const SegmentRates& rates) const {
+    const double h = t1 - t0;
+    return std::min(rates.segment, 0.5 * (s0 + s1 + rates.segment * rates.travel * h));
+  }
+  double lowerBound(const SegmentRates& rates) const {
+    const double bound = 0.5 * (d0 + d1 - rate(rates) * (t1 - t0));
     return std::min(bound, std::min(d0, d1));
   }
 };
@@ -48,6 +62,21 @@ double PathChecker::sweepRate(const Configuration& a, const Configuration& b) co
   return sweep_bounds_.dot((b - a).cwiseAbs());
 }
 
+double PathChecker::localRate(const std::vector<Eigen::Isometry3d>& poses,
+                              const Eigen::VectorXd& travel) const {
+  return robot_.sweepBoundsAt(poses).cwiseMin(sweep_bounds_).dot(travel);
+}
+
+double PathChecker::localRate(const Configuration& q, const Eigen::VectorXd& travel) const {
+  return localRate(robot_.linkPoses(q), travel);
+}
+
+double PathChecker::sample(const Configuration& q, const Eigen::VectorXd& travel, double& rate) const {
+  const std::vector<Eigen::Isometry3d> poses = robot_.linkPoses(q);  // once for both
+  rate = localRate(poses, travel);
+  return backend_.distanceAt(poses).distance;
+}
+
 bool PathChecker::segmentFree(const Configuration& a, const Configuration& b) const {
   if (stop_.shouldStop()) return false;  // not even the ends' distances once time is out
   return segmentFree(a, distance(a), b, distance(b));
@@ -62,25 +91,27 @@ bool PathChecker::segmentKeeps(const Configuration& a, double da, const Configur
                                double sampled, double certified) const {
   if (!(certified <= sampled)) throw std::invalid_argument("PathChecker::segmentKeeps: certified > sampled");
   if (da <= sampled || db <= sampled || stop_.shouldStop()) return false;
-  const double rate = sweepRate(a, b);
+  const Eigen::VectorXd travel = (b - a).cwiseAbs();
+  const SegmentRates rates{sweep_bounds_.dot(travel), travel.sum()};
   // First in, first out: every midpoint of one level before the next (bisection order).
-  std::deque<Interval> pending{{0.0, da, 1.0, db}};
+  std::deque<Interval> pending{{0.0, da, localRate(a, travel), 1.0, db, localRate(b, travel)}};
   std::size_t evaluations = 0;
   while (!pending.empty()) {
     const Interval piece = pending.front();
     pending.pop_front();
-    if (piece.lowerBound(rate) > certified) continue;
+    if (piece.lowerBound(rates) > certified) continue;
     // A piece that sweeps less than the certification tolerance and is still unresolved
     // comes within that tolerance of the certified clearance: refuse it rather than refine without
     // end (a grazing segment otherwise costs sweep / distance evaluations).
-    if (rate * (piece.t1 - piece.t0) < kAbsTolerance) return false;
+    if (piece.rate(rates) * (piece.t1 - piece.t0) < kAbsTolerance) return false;
     if (++evaluations > kMaxEvaluationsPerSegment) return false;  // not certifiable: refuse
     if (outOfTime(evaluations)) return false;
     const double tm = 0.5 * (piece.t0 + piece.t1);
-    const double dm = distance(a + tm * (b - a));
+    double sm = 0.0;
+    const double dm = sample(a + tm * (b - a), travel, sm);
     if (dm <= sampled) return false;
-    pending.push_back({piece.t0, piece.d0, tm, dm});
-    pending.push_back({tm, dm, piece.t1, piece.d1});
+    pending.push_back({piece.t0, piece.d0, piece.s0, tm, dm, sm});
+    pending.push_back({tm, dm, sm, piece.t1, piece.d1, piece.s1});
   }
   return true;
 }
@@ -91,7 +122,8 @@ ContinuousDistance PathChecker::segmentDistance(const Configuration& a, const Co
 
 ContinuousDistance PathChecker::segmentDistance(const Configuration& a, double da, const Configuration& b,
                                                 double db, double known_upper) const {
-  const double rate = sweepRate(a, b);
+  const Eigen::VectorXd travel = (b - a).cwiseAbs();
+  const SegmentRates rates{sweep_bounds_.dot(travel), travel.sum()};
   ContinuousDistance result;
   result.evaluations = 2;
   result.upper_bound = std::min(da, db);
@@ -101,14 +133,14 @@ ContinuousDistance PathChecker::segmentDistance(const Configuration& a, double d
     return result;
   }
   // Best first: always refine the piece whose lower bound is least (branch and bound).
-  auto looser = [rate](const Interval& x, const Interval& y) {
-    return x.lowerBound(rate) > y.lowerBound(rate);
+  auto looser = [&rates](const Interval& x, const Interval& y) {
+    return x.lowerBound(rates) > y.lowerBound(rates);
   };
   std::priority_queue<Interval, std::vector<Interval>, decltype(looser)> pending(looser);
-  pending.push({0.0, da, 1.0, db});
+  pending.push({0.0, da, localRate(a, travel), 1.0, db, localRate(b, travel)});
   while (true) {
     const Interval piece = pending.top();
-    const double bound = piece.lowerBound(rate);
+    const double bound = piece.lowerBound(rates);
     // Refining only matters below the least distance known anywhere (on this segment or,
     // for a path, elsewhere on it): stop within tolerance of that.
     const double target = std::min(result.upper_bound, known_upper);
@@ -123,7 +155,8 @@ ContinuousDistance PathChecker::segmentDistance(const Configuration& a, double d
     pending.pop();
     const double tm = 0.5 * (piece.t0 + piece.t1);
     const Configuration qm = a + tm * (b - a);
-    const double dm = distance(qm);
+    double sm = 0.0;
+    const double dm = sample(qm, travel, sm);
     ++result.evaluations;
     if (dm < result.upper_bound) {
       result.upper_bound = dm;
@@ -133,8 +166,8 @@ ContinuousDistance PathChecker::segmentDistance(const Configuration& a, double d
       result.lower_bound = dm;
       return result;
     }
-    pending.push({piece.t0, piece.d0, tm, dm});
-    pending.push({tm, dm, piece.t1, piece.d1});
+    pending.push({piece.t0, piece.d0, piece.s0, tm, dm, sm});
+    pending.push({tm, dm, sm, piece.t1, piece.d1, piece.s1});
   }
 }
 

@@ -4,6 +4,10 @@ namespace varplan {
 
 RobotModel::~RobotModel() = default;
 
+Eigen::VectorXd RobotModel::sweepBoundsAt(const std::vector<Eigen::Isometry3d>&) const {
+  return sweepBounds();
+}
+
 bool RobotModel::withinLimits(const Configuration& q) const {
   if (q.size() != dof()) return false;
   for (int j = 0; j < dof(); ++j) {

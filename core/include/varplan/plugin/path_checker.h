@@ -26,7 +26,10 @@ struct ContinuousDistance {
  * no body point moves faster than R = sum_j r_j |b_j - a_j| (RobotModel::sweepBounds),
  * so d(t) >= (d(t0) + d(t1) - R (t1 - t0)) / 2 on [t0, t1]. Bisecting until that
  * bound is positive (or within tolerance of the sampled minimum) certifies the
- * whole continuous segment, not only its samples.
+ * whole continuous segment, not only its samples. On a piece, R is replaced by the
+ * smaller rate its ends allow: the bounds rho_j(q) at the ends
+ * (RobotModel::sweepBoundsAt) change by at most R (t1 - t0) across it, so the piece
+ * sweeps no faster than (s(t0) + s(t1) + R |b - a|_1 (t1 - t0)) / 2, s = sum_j rho_j |dq_j|.
  */
 class PathChecker {
  public:
@@ -84,6 +87,11 @@ class PathChecker {
 
  private:
   double sweepRate(const Configuration& a, const Configuration& b) const;
+  /** sum_j rho_j(q) travel_j (RobotModel::sweepBoundsAt, no more than the global bounds). */
+  double localRate(const std::vector<Eigen::Isometry3d>& link_poses, const Eigen::VectorXd& travel) const;
+  double localRate(const Configuration& q, const Eigen::VectorXd& travel) const;
+  /** The distance at q and the local rate there, from one forward kinematics. */
+  double sample(const Configuration& q, const Eigen::VectorXd& travel, double& rate) const;
   /** Whether the stop condition holds, looked at every kEvaluationsPerStopCheck evaluations. */
   bool outOfTime(std::size_t evaluations) const;
 

@@ -65,6 +65,13 @@ class RobotModel {
    *  by j. Along a straight joint-space segment no point then travels further than
    *  sum_j r_j |dq_j|: the basis of the certified continuous check. */
   virtual Eigen::VectorXd sweepBounds() const = 0;
+  /** \brief The same bound at one configuration, given its link poses: rho_j(q) bounds the
+   *  speed per unit speed of joint j of every collision body point at q (its distance from
+   *  joint j's axis; 1 for a prismatic joint), no more than sweepBounds(). It may change along
+   *  a segment no faster than sum_k sweepBounds()_k |dq_k|, which PathChecker relies on to
+   *  bound how fast a piece of a segment sweeps (a bent arm sweeps less than a stretched one).
+   *  Default: sweepBounds(), whatever the configuration. */
+  virtual Eigen::VectorXd sweepBoundsAt(const std::vector<Eigen::Isometry3d>& link_poses) const;
 
   /** \brief True when every body is planar and every joint moves in the xy-plane. */
   virtual bool isPlanar() const = 0;
