@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
 
 #include "hull_reduction.h"
@@ -40,6 +41,30 @@ btTransform toBullet(const Eigen::Isometry3d& pose) {
   return btTransform(basis, toBullet(pose.translation()));
 }
 
+/** For each query, the nearest of the points (the first of them in their order on a tie).
+ *  Sorted along x, only the points within the best distance so far along x are measured:
+ *  a 50,000-vertex mesh costs a sort, not 50,000 distances per hull vertex. */
+std::vector<Eigen::Vector3d> nearestPoints(const std::vector<Eigen::Vector3d>& points,
+                                           const std::vector<Eigen::Vector3d>& queries) {
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return points[a].x() < points[b].x() || (points[a].x() == points[b].x() && a < b);
+  });
+  std::vector<Eigen::Vector3d> nearest;
+  for (const Eigen::Vector3d& q : queries) {
+    const auto middle = std::lower_bound(order.begin(), order.end(), q.x(),
+                                         [&](std::size_t i, double x) { return points[i].x() < x; });
+    std::pair<double, std::size_t> best{std::numeric_limits<double>::infinity(), 0};
+    auto consider = [&](std::size_t i) { best = std::min(best, {(points[i] - q).squaredNorm(), i}); };
+    auto within = [&](std::size_t i) { return std::pow(points[i].x() - q.x(), 2) <= best.first; };
+    for (auto it = middle; it != order.end() && within(*it); ++it) consider(*it);
+    for (auto it = middle; it != order.begin() && within(*(it - 1)); --it) consider(*(it - 1));
+    nearest.push_back(points[best.second]);
+  }
+  return nearest;
+}
+
 /** The exact hull of the points, its vertices among them. */
 std::vector<Eigen::Vector3d> hullVertices(const std::vector<Eigen::Vector3d>& points) {
   // Only the hull's vertices matter to GJK. Bullet's hull computer works on quantised
@@ -48,14 +73,9 @@ std::vector<Eigen::Vector3d> hullVertices(const std::vector<Eigen::Vector3d>& po
   btConvexHullShape reducer;
   for (const Eigen::Vector3d& p : points) reducer.addPoint(toBullet(p), false);
   if (points.size() > 8) reducer.optimizeConvexHull();
-  std::vector<Eigen::Vector3d> vertices;
-  for (int i = 0; i < reducer.getNumPoints(); ++i) {
-    const Eigen::Vector3d kept = toEigen(reducer.getUnscaledPoints()[i]);
-    vertices.push_back(*std::min_element(points.begin(), points.end(), [&kept](const auto& x, const auto& y) {
-      return (x - kept).squaredNorm() < (y - kept).squaredNorm();
-    }));
-  }
-  return vertices;
+  std::vector<Eigen::Vector3d> kept;
+  for (int i = 0; i < reducer.getNumPoints(); ++i) kept.push_back(toEigen(reducer.getUnscaledPoints()[i]));
+  return nearestPoints(points, kept);
 }
 
 /** A solid for the hull of `vertices` (all of `points` inside it), bounded by `box`. */
