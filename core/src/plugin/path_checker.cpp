@@ -58,10 +58,6 @@ bool PathChecker::isValid(const Configuration& q) const {
   return robot_.withinLimits(q) && distance(q) > 0.0;
 }
 
-double PathChecker::sweepRate(const Configuration& a, const Configuration& b) const {
-  return sweep_bounds_.dot((b - a).cwiseAbs());
-}
-
 double PathChecker::localRate(const std::vector<Eigen::Isometry3d>& poses,
                               const Eigen::VectorXd& travel) const {
   return robot_.sweepBoundsAt(poses).cwiseMin(sweep_bounds_).dot(travel);

@@ -86,7 +86,6 @@ class PathChecker {
   static constexpr std::size_t kEvaluationsPerStopCheck = 4;
 
  private:
-  double sweepRate(const Configuration& a, const Configuration& b) const;
   /** sum_j rho_j(q) travel_j (RobotModel::sweepBoundsAt, no more than the global bounds). */
   double localRate(const std::vector<Eigen::Isometry3d>& link_poses, const Eigen::VectorXd& travel) const;
   double localRate(const Configuration& q, const Eigen::VectorXd& travel) const;
