@@ -33,6 +33,7 @@ class SpheresBackend final : public PartBackend {
 
   /** \brief The largest overestimate any link's cover has. */
   double largestOverestimate() const;
+  double robotModelReach() const override { return largestOverestimate(); }
 
  protected:
   Aabb addGeometry(const SolidShape& shape) override;

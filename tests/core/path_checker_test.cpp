@@ -100,6 +100,46 @@ TEST_F(PathCheckerTest, PathDistanceStopsRefiningAtEnough) {
   EXPECT_LT(capped.evaluations, checker_->pathDistance(path).evaluations);
 }
 
+/** A backend whose model of a one-link arm reaches `reach` beyond the link: its distance
+ *  falls at (r + reach) per radian toward q = 0.3, where it is -delta (a collision). */
+class ReachingBackend final : public CollisionBackend {
+ public:
+  ReachingBackend(const RobotModel& robot, double reach, double delta)
+      : CollisionBackend(robot, World{}, {}), reach_(reach), delta_(delta) {}
+  std::string name() const override { return "reaching"; }
+  double robotModelReach() const override { return reach_; }
+
+ protected:
+  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& poses) const override {
+    const Eigen::Matrix3d& r = poses[0].linear();
+    const double q = std::atan2(r(1, 0), r(0, 0));
+    DistanceResult result;
+    result.distance = (robot().sweepBounds()[0] + reach_) * std::abs(q - 0.3) - delta_;
+    return result;
+  }
+
+ private:
+  double reach_, delta_;
+};
+
+/** Without the model's reach the Lipschitz bound of the segment 0 -> 1 rad would be
+ *  (d0 + d1 - r) / 2 = reach / 2 - delta > 0: certified free without a sample, though the
+ *  model collides at 0.3. With it the checker refines and refuses. */
+TEST(PathCheckerModelReach, ABackendsReachBeyondTheBodiesWidensTheSweep) {
+  const auto chain = makeChain({10});
+  const double reach = 0.4, delta = 0.1;
+  const ReachingBackend backend(*chain, reach, delta);
+  const PathChecker checker(*chain, backend);
+  const Eigen::VectorXd a = Eigen::VectorXd::Zero(1), b = Eigen::VectorXd::Ones(1);
+  ASSERT_GT(checker.distance(a), 0.0);
+  ASSERT_GT(checker.distance(b), 0.0);
+  ASSERT_LT(checker.distance(Eigen::VectorXd::Constant(1, 0.3)), 0.0);
+  const double r = chain->sweepBounds()[0];
+  ASSERT_GT(0.5 * (checker.distance(a) + checker.distance(b) - r), 0.0);  // the unwidened bound
+  EXPECT_FALSE(checker.segmentFree(a, b));
+  EXPECT_LE(checker.segmentDistance(a, b).lower_bound, 0.0);
+}
+
 TEST_F(PathCheckerTest, PathDistanceIsTheLeastOverSegments) {
   const Path path{Eigen::Vector2d(0, deg(100)), Eigen::Vector2d(deg(45), deg(100)),
                   Eigen::Vector2d(deg(90), deg(100))};

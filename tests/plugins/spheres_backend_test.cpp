@@ -289,6 +289,9 @@ void expectBracketsFcl(const std::string& robot_name, const CollisionOptions& op
     const auto fcl = installedPlugins().createCollisionBackend("fcl", robot, scene.world, {});
     const spheres::SpheresBackend spheres(robot, scene.world, options);
     const double bound = 2.0 * spheres.largestOverestimate();
+    // What the path checker widens the sweep bounds by: the covers reach beyond the links.
+    ASSERT_EQ(static_cast<const CollisionBackend&>(spheres).robotModelReach(), spheres.largestOverestimate());
+    ASSERT_GT(spheres.largestOverestimate(), 0.0);
     for (int k = 0; k < per_scene; ++k) {
       Eigen::VectorXd q(robot.dof());
       for (int j = 0; j < q.size(); ++j)

@@ -38,6 +38,13 @@ PathChecker::PathChecker(const RobotModel& robot, const CollisionBackend& backen
   if (sweep_bounds_.size() != robot.dof() || (sweep_bounds_.array() < 0.0).any()) {
     throw std::invalid_argument("PathChecker: the robot model's sweep bounds are invalid");
   }
+  const double reach = backend.robotModelReach();
+  if (!(reach >= 0.0)) throw std::invalid_argument("PathChecker: the backend's model reach is invalid");
+  model_reach_ = Eigen::VectorXd::Zero(robot.dof());
+  for (int j = 0; j < robot.dof(); ++j) {
+    if (robot.jointKind(j) == JointKind::Revolute) model_reach_[j] = reach;
+  }
+  sweep_bounds_ += model_reach_;
 }
 
 PathChecker PathChecker::withStop(const Termination& stop) const {
@@ -60,7 +67,7 @@ bool PathChecker::isValid(const Configuration& q) const {
 
 double PathChecker::localRate(const std::vector<Eigen::Isometry3d>& poses,
                               const Eigen::VectorXd& travel) const {
-  return robot_.sweepBoundsAt(poses).cwiseMin(sweep_bounds_).dot(travel);
+  return (robot_.sweepBoundsAt(poses) + model_reach_).cwiseMin(sweep_bounds_).dot(travel);
 }
 
 double PathChecker::localRate(const Configuration& q, const Eigen::VectorXd& travel) const {

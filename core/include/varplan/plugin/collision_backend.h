@@ -70,6 +70,11 @@ class CollisionBackend {
   /** \brief How this backend models a body's shape when not exactly ("convex hull of the
    *  mesh"); empty when exact. The body says whether the shape is a link's or an obstacle's. */
   virtual std::string approximationOf(const BodyRef& body, const Shape& shape) const;
+  /** \brief How far this backend's model of a robot body may reach beyond the body (a sphere
+   *  cover's stated overestimate); 0, the default, for models within the bodies (exact shapes,
+   *  hulls). PathChecker widens the robot's sweep bounds of revolute joints by it: the
+   *  model's points lie up to that much farther from the joint axes than the bodies'. */
+  virtual double robotModelReach() const { return 0.0; }
   /** \brief What realises a result, in words: "forearm_link to obstacle 3 (table)", then
    *  how this backend approximates those bodies ("; bullet models forearm_link by the
    *  convex hull of the mesh"), so that a collision one backend reports and another does

@@ -30,6 +30,8 @@ struct ContinuousDistance {
  * smaller rate its ends allow: the bounds rho_j(q) at the ends
  * (RobotModel::sweepBoundsAt) change by at most R (t1 - t0) across it, so the piece
  * sweeps no faster than (s(t0) + s(t1) + R |b - a|_1 (t1 - t0)) / 2, s = sum_j rho_j |dq_j|.
+ * A backend whose model of the bodies reaches beyond them (CollisionBackend::robotModelReach)
+ * widens every revolute joint's bound by that reach.
  */
 class PathChecker {
  public:
@@ -96,8 +98,9 @@ class PathChecker {
 
   const RobotModel& robot_;
   const CollisionBackend& backend_;
-  Eigen::VectorXd sweep_bounds_;
-  Termination stop_;  ///< none unless withStop() set one
+  Eigen::VectorXd sweep_bounds_;  ///< the robot's, widened by the backend's model reach
+  Eigen::VectorXd model_reach_;   ///< CollisionBackend::robotModelReach() on revolute joints
+  Termination stop_;              ///< none unless withStop() set one
 };
 
 }  // namespace varplan
