@@ -22,9 +22,10 @@ struct ShortenerRequest {
   ParameterSet parameters;  ///< the plugin's own section, validated against its specs
   std::uint64_t rng_seed = 1;
   Termination termination;  ///< a deadline and a cancel hook
-  /** A new segment is accepted only if its certified distance is at least this, or at least
-   *  the least distance of the part of the path it replaces: shortening never brings the path
-   *  closer to obstacles than min(clearance, what it had there). 0: free is enough. */
+  /** What a new segment should keep: min(this, the least distance of the part of the path it
+   *  replaces), so that shortening brings the path no closer to obstacles than that. A plugin
+   *  may prove a share of it (`shortcut`: every sample keeps it, 90 % of it certified; docs/
+   *  shortener.md). 0: free is enough. */
   double clearance = 0.0;
 };
 
