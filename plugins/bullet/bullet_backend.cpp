@@ -242,12 +242,6 @@ double BulletBackend::pairLowerBound(int geometry_a, const Eigen::Isometry3d& po
       .distance;
 }
 
-bool BulletBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
-                                 const Eigen::Isometry3d& pose_b) const {
-  return pairLowerBound(geometry_a, pose_a, geometry_b, pose_b) <= 0.0 &&
-         pairDistance(geometry_a, pose_a, geometry_b, pose_b).distance <= 0.0;
-}
-
 PairDistance BulletBackend::solidDistance(const Solid& a, const btTransform& ta, const Solid& b,
                                           const btTransform& tb) {
   PairDistance out;

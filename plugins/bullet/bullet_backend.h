@@ -43,8 +43,6 @@ class BulletBackend final : public PartBackend {
   bool hasPairLowerBounds() const override { return has_coarse_; }
   double pairLowerBound(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                         const Eigen::Isometry3d& pose_b) const override;
-  bool pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
-                    const Eigen::Isometry3d& pose_b) const override;
 
  private:
   struct Solid {

@@ -130,22 +130,28 @@ bool PartBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, 
 
 bool PartBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const {
   if (options().padding > 0.0) return query(link_poses, 0.0, 0.0).distance <= 0.0;
-  // Unpadded: a boolean test on the pairs whose boxes overlap.
+  // Unpadded: a boolean test on the pairs whose boxes overlap, and that a backend's cheaper
+  // lower bound, where it has one, does not already keep apart.
   thread_local std::vector<Eigen::Isometry3d> poses;
   thread_local std::vector<Aabb> boxes;
   poseRobotParts(link_poses, poses, boxes);
+  const bool bounded = hasPairLowerBounds();
+  auto collides = [&](const Aabb& box_a, int geometry_a, const Eigen::Isometry3d& pose_a, const Aabb& box_b,
+                      int geometry_b, const Eigen::Isometry3d& pose_b) {
+    if (gap(box_a, box_b) > 0.0) return false;
+    if (bounded && pairLowerBound(geometry_a, pose_a, geometry_b, pose_b) > 0.0) return false;
+    return pairCollides(geometry_a, pose_a, geometry_b, pose_b);
+  };
   for (std::size_t a = 0; a < robot_parts_.size(); ++a) {
     for (std::size_t o = 0; o < obstacle_parts_.size(); ++o) {
-      if (gap(boxes[a], obstacle_boxes_[o]) > 0.0) continue;
-      if (pairCollides(robot_parts_[a].geometry, poses[a], obstacle_parts_[o].geometry,
-                       obstacle_parts_[o].pose))
+      if (collides(boxes[a], robot_parts_[a].geometry, poses[a], obstacle_boxes_[o],
+                   obstacle_parts_[o].geometry, obstacle_parts_[o].pose))
         return true;
     }
   }
   for (const auto& [a, b] : self_pairs_) {
-    if (gap(boxes[std::size_t(a)], boxes[std::size_t(b)]) > 0.0) continue;
-    if (pairCollides(robot_parts_[std::size_t(a)].geometry, poses[std::size_t(a)],
-                     robot_parts_[std::size_t(b)].geometry, poses[std::size_t(b)]))
+    const auto i = std::size_t(a), k = std::size_t(b);
+    if (collides(boxes[i], robot_parts_[i].geometry, poses[i], boxes[k], robot_parts_[k].geometry, poses[k]))
       return true;
   }
   return false;

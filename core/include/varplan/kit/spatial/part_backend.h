@@ -74,7 +74,8 @@ class PartBackend : public CollisionBackend {
   /** \brief Whether pairLowerBound() is worth calling (a backend with coarse geometry). */
   virtual bool hasPairLowerBounds() const { return false; }
   /** \brief A lower bound of pairDistance() cheaper than it, or -inf: the pair search
-   *  queries a pair exactly only when this bound leaves it a candidate for the closest. */
+   *  queries a pair exactly only when this bound leaves it a candidate for the closest, and
+   *  the collision check calls pairCollides() only when this bound is not positive. */
   virtual double pairLowerBound(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                                 const Eigen::Isometry3d& pose_b) const {
     (void)geometry_a, (void)pose_a, (void)geometry_b, (void)pose_b;
