@@ -80,6 +80,7 @@ add_executable(varplan_tests ${thread_test_sources}
   plugins/bullet_coarse_hull_test.cpp
   plugins/convex_distance_test.cpp
   plugins/distance_property_test.cpp
+  plugins/fcl_hull_test.cpp
   plugins/planar_chain_test.cpp
   plugins/planar_polygon_backend_test.cpp
   plugins/sbl_test.cpp
@@ -97,7 +98,7 @@ target_include_directories(varplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(varplan_tests PRIVATE ${test_defs})
 target_link_libraries(varplan_tests PRIVATE
   varplan_planar_chain_model varplan_planar_polygon_backend varplan_sbl_planner varplan_spheres_backend varplan_mesh_loader
-  varplan_bullet_backend varplan_urdf_model varplan_cli GTest::gtest_main)
+  varplan_bullet_backend varplan_fcl_backend varplan_urdf_model varplan_cli GTest::gtest_main)
 add_dependencies(varplan_tests varplan_plugin_broken_abi varplan_plugin_not_a_plugin varplan_plugin_throwing
   varplan_plugin_faulty_planner  varplan_plugins)
 gtest_discover_tests(varplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${test_cache}")

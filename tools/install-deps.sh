@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev
   libfcl-dev libccd-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev libassimp-dev
+  libqhull-dev  # the fcl backend's mesh hulls
   libompl-dev libboost-dev
   clang-16 libclang-rt-16-dev  # the fuzz build: libFuzzer's runtime is only a recommendation of clang-16
   pybind11-dev python3-dev python3-numpy  # the Python package (docs/python.md)

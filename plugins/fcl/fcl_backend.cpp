@@ -8,10 +8,12 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/detail/convexity_based_algorithm/minkowski_diff.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <cmath>
 
+#include "convex_hull.h"
 #include "mesh_loader.h"
 
 namespace varplan::fcl_backend {
@@ -31,21 +33,47 @@ Geometry triangleModel(const std::vector<Eigen::Vector3d>& vertices,
   return model;
 }
 
-Geometry convexModel(const ConvexPrism& prism) {
-  auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(prism.vertices);
+Geometry convexModel(const std::vector<Eigen::Vector3d>& points,
+                     const std::vector<std::array<int, 3>>& triangles) {
+  auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(points);
   auto faces = std::make_shared<std::vector<int>>();
-  for (const auto& t : prism.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(prism.triangles.size()), faces);
+  for (const auto& t : triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(triangles.size()), faces);
+}
+
+std::string meshKey(const Mesh& mesh) {
+  return mesh.file.string() + " " + std::to_string(mesh.scale.x()) + " " + std::to_string(mesh.scale.y()) +
+         " " + std::to_string(mesh.scale.z());
 }
 
 }  // namespace
 
 FclBackend::FclBackend(const RobotModel& robot, const World& world, const CollisionOptions& options)
     : PartBackend(robot, world, options) {
+  const ParameterSet& p = options.parameters;
+  hull_meshes_ = !p.has("mesh_model") || p.getString("mesh_model") == kConvexHull;
   buildParts();
 }
 
 FclBackend::~FclBackend() = default;
+
+std::string FclBackend::approximationOf(const BodyRef&, const Shape& shape) const {
+  const auto* mesh = std::get_if<Mesh>(&shape);
+  return mesh && hulled_files_.count(meshKey(*mesh)) ? "convex hull of the mesh" : "";
+}
+
+Geometry FclBackend::meshGeometry(const Mesh& mesh, Aabb& box) {
+  const auto triangles = mesh::loadMesh(mesh.file, mesh.scale);
+  for (const Eigen::Vector3d& v : triangles->vertices) box.extend(v);
+  if (hull_meshes_) {
+    if (const std::optional<ConvexHull> hull = convexHull(triangles->vertices)) {
+      hulled_files_.insert(meshKey(mesh));
+      for (const Eigen::Vector3d& v : hull->vertices) box.extend(v);  // grown by roundoff
+      return convexModel(hull->vertices, hull->triangles);
+    }
+  }
+  return triangleModel(triangles->vertices, triangles->triangles);
+}
 
 Aabb FclBackend::addGeometry(const SolidShape& shape) {
   Aabb box;
@@ -60,16 +88,14 @@ Aabb FclBackend::addGeometry(const SolidShape& shape) {
   } else if (const auto* c = std::get_if<Capsule>(&shape)) {
     geometry = std::make_shared<fcl::Capsuled>(c->radius, c->length);
   } else if (const auto* m = std::get_if<Mesh>(&shape)) {
-    const auto triangles = mesh::loadMesh(m->file, m->scale);
-    geometry = triangleModel(triangles->vertices, triangles->triangles);
-    for (const Eigen::Vector3d& v : triangles->vertices) box.extend(v);
-    mesh = true;
+    geometry = meshGeometry(*m, box);
+    mesh = geometry->getNodeType() != fcl::GEOM_CONVEX;
   } else {
     const auto& prism = std::get<ConvexPrism>(shape);
-    geometry = convexModel(prism);
+    geometry = convexModel(prism.vertices, prism.triangles);
     for (const Eigen::Vector3d& v : prism.vertices) box.extend(v);
   }
-  if (!mesh && !std::holds_alternative<ConvexPrism>(shape)) {
+  if (!std::holds_alternative<Mesh>(shape) && !std::holds_alternative<ConvexPrism>(shape)) {
     std::visit(
         [&box](const auto& s) {
           using T = std::decay_t<decltype(s)>;
@@ -116,12 +142,25 @@ PairDistance contactWithoutDepth(const fcl::CollisionGeometryd* a, const Eigen::
   return out;
 }
 
-}  // namespace
+/** How far apart two convex shapes are along `normal` (from b to a): a lower bound of their
+ *  distance whatever the direction, equal to it along the true normal. GJK stops short on
+ *  some hull pairs and overstates the distance (1.3e-7 m seen on two Panda link hulls). */
+double gapAlong(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_a,
+                const fcl::CollisionGeometryd* b, const Eigen::Isometry3d& pose_b,
+                const Eigen::Vector3d& normal) {
+  const auto* shape_a = static_cast<const fcl::ShapeBased*>(a);
+  const auto* shape_b = static_cast<const fcl::ShapeBased*>(b);
+  const Eigen::Vector3d low_a =
+      pose_a * fcl::detail::getSupport(shape_a, Eigen::Vector3d(pose_a.linear().transpose() * -normal));
+  const Eigen::Vector3d high_b =
+      pose_b * fcl::detail::getSupport(shape_b, Eigen::Vector3d(pose_b.linear().transpose() * normal));
+  return normal.dot(low_a - high_b);
+}
 
-PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
-                                      const Eigen::Isometry3d& pose_b) const {
-  const auto* a = geometries_[std::size_t(geometry_a)].get();
-  const auto* b = geometries_[std::size_t(geometry_b)].get();
+/** The distance of two FCL geometries; `triangles`: either is a triangle BVH (no depth). */
+PairDistance geometryDistance(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_a,
+                              const fcl::CollisionGeometryd* b, const Eigen::Isometry3d& pose_b,
+                              bool triangles) {
   PairDistance out;
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
@@ -144,9 +183,11 @@ PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& p
     }
     const Eigen::Vector3d gap = out.point_a - out.point_b;
     if (gap.norm() > 0.0) out.normal = gap.normalized();
+    if (!triangles && gap.norm() > 0.0)
+      out.distance = std::min(out.distance, gapAlong(a, pose_a, b, pose_b, out.normal));
     return out;
   }
-  if (!is_mesh_[std::size_t(geometry_a)] && !is_mesh_[std::size_t(geometry_b)]) {
+  if (!triangles) {
     // Overlap of convex solids: libccd's signed distance knows the depth, except where its
     // EPA meets a degenerate face and throws (found by tests/plugins/distance_property_test).
     try {
@@ -155,6 +196,15 @@ PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& p
     }
   }
   return contactWithoutDepth(a, pose_a, b, pose_b);
+}
+
+}  // namespace
+
+PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                                      const Eigen::Isometry3d& pose_b) const {
+  const auto ia = std::size_t(geometry_a), ib = std::size_t(geometry_b);
+  return geometryDistance(geometries_[ia].get(), pose_a, geometries_[ib].get(), pose_b,
+                          is_mesh_[ia] || is_mesh_[ib]);
 }
 
 bool FclBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,

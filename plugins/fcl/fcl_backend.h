@@ -1,8 +1,11 @@
 #pragma once
 /** \file
- * \brief Collision backend on FCL 0.7: primitives as FCL shapes, meshes as OBBRSS BVHs.
+ * \brief Collision backend on FCL 0.7: primitives as FCL shapes, meshes as convex hulls
+ *  (by default) or as OBBRSS BVHs of their triangles.
  */
 #include <memory>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "varplan/kit/spatial/part_backend.h"
@@ -19,14 +22,22 @@ namespace varplan::fcl_backend {
  * Separated pairs: fcl::distance with the GST_INDEP GJK solver (libccd's overestimates
  * box-box distances, ../shared/notes/dependencies.md). Overlapping pairs of primitives
  * and convex prisms: libccd's signed distance gives the depth (where its EPA fails on a
- * degenerate face, the pair reports 0 with depth_known false); pairs with a mesh have no
- * depth in FCL 0.7 and report 0 (depth_known false) with a contact point. Meshes are
- * triangle surfaces, exact for separation. */
+ * degenerate face, the pair reports 0 with depth_known false). A mesh is modelled by its
+ * convex hull (`mesh_model: convex_hull`, the default: it contains the mesh, so distances
+ * are conservative, and one query costs microseconds where a heavy mesh's BVH costs
+ * milliseconds) or by its triangles (`mesh_model: triangles`: exact for separation; pairs
+ * with a triangle mesh have no depth in FCL 0.7 and report 0, depth_known false, with a
+ * contact point). A flat mesh, which has no solid hull, keeps its triangles. */
 class FclBackend final : public PartBackend {
  public:
   FclBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);
   ~FclBackend() override;
   std::string name() const override { return "fcl"; }
+  std::string approximationOf(const BodyRef& body, const Shape& shape) const override;
+
+  /** \brief The `mesh_model` words: a mesh as its hull (the default) or its triangles. */
+  static constexpr const char* kConvexHull = "convex_hull";
+  static constexpr const char* kTriangles = "triangles";
 
  protected:
   Aabb addGeometry(const SolidShape& shape) override;
@@ -36,8 +47,12 @@ class FclBackend final : public PartBackend {
                     const Eigen::Isometry3d& pose_b) const override;
 
  private:
+  std::shared_ptr<fcl::CollisionGeometry<double>> meshGeometry(const Mesh& mesh, Aabb& box);
+
+  bool hull_meshes_ = true;
   std::vector<std::shared_ptr<fcl::CollisionGeometry<double>>> geometries_;
-  std::vector<bool> is_mesh_;
+  std::vector<bool> is_mesh_;           ///< a triangle BVH (no depth in FCL 0.7)
+  std::set<std::string> hulled_files_;  ///< mesh files modelled by their hulls
 };
 
 }  // namespace varplan::fcl_backend

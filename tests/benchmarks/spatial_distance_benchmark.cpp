@@ -1,7 +1,8 @@
 // Cost of one distance query per 3D backend: the Panda (meshes) in a MotionBenchMaker
 // bookshelf scene (4 boxes, 3 cylinders), at collision-free random configurations. Backend 3
 // is spheres with VAMP's spherized Panda as its sphere file (completed where it leaves a mesh
-// uncovered); backend 4 is bullet without its coarse hulls (coarse_tolerance 0).
+// uncovered); backend 4 is bullet without its coarse hulls (coarse_tolerance 0); backend 5 is
+// fcl on the meshes' triangles (mesh_model: triangles; backend 0 models them by their hulls).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -37,6 +38,11 @@ struct PandaScene {
     exact_hulls.parameters = ParameterSet({ParameterSpec{"coarse_tolerance", 0.0, ""}},
                                           "collision_backend.bullet");  // no coarse hulls
     backends.push_back(registry.createCollisionBackend("bullet", *robot, world, exact_hulls));
+    CollisionOptions triangles;
+    triangles.parameters =
+        ParameterSet({ParameterSpec{"mesh_model", std::string(), ""}}, "collision_backend.fcl");
+    triangles.parameters.set("mesh_model", std::string("triangles"), "");
+    backends.push_back(registry.createCollisionBackend("fcl", *robot, world, triangles));
     std::mt19937 rng(1);
     while (configurations.size() < 256) {
       Eigen::VectorXd q(robot->dof());
@@ -44,7 +50,7 @@ struct PandaScene {
         q[j] = std::uniform_real_distribution<double>(robot->jointLimit(j).lower,
                                                       robot->jointLimit(j).upper)(rng);
       }
-      if (!backends.front()->inCollision(q)) configurations.push_back(q);
+      if (!backends.back()->inCollision(q)) configurations.push_back(q);  // free for the true meshes
     }
   }
 };
@@ -63,7 +69,7 @@ void BM_PandaDistance(benchmark::State& state) {
     benchmark::DoNotOptimize(backend.distance(scene().configurations[k++ % 256], gradient));
   }
 }
-BENCHMARK(BM_PandaDistance)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->ArgNames({"backend", "gradient"});
+BENCHMARK(BM_PandaDistance)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0, 1}})->ArgNames({"backend", "gradient"});
 
 void BM_PandaInCollision(benchmark::State& state) {
   const CollisionBackend& backend = *scene().backends[std::size_t(state.range(0))];
@@ -71,7 +77,7 @@ void BM_PandaInCollision(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(backend.inCollision(scene().configurations[k++ % 256]));
 }
-BENCHMARK(BM_PandaInCollision)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->ArgNames({"backend"});
+BENCHMARK(BM_PandaInCollision)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Arg(5)->ArgNames({"backend"});
 
 }  // namespace
 }  // namespace varplan::test

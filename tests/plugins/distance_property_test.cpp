@@ -175,7 +175,7 @@ TEST(SpatialDistanceProperty, BulletsHullsNeverAboveFclsMeshesOnThePanda) {
   for (const char* kind : kinds) {
     const MbmScene scene = loadMbmScene(installedPlugins(), "panda", kind, "0001");
     const RobotModel& robot = *scene.robot;
-    const auto fcl = installedPlugins().createCollisionBackend("fcl", robot, scene.world, {});
+    const auto fcl = installedPlugins().createCollisionBackend("fcl", robot, scene.world, fclOnTriangles());
     const auto bullet = installedPlugins().createCollisionBackend("bullet", robot, scene.world, {});
     for (int k = 0; k < kPerScene; ++k) {
       Eigen::VectorXd q(robot.dof());
@@ -210,7 +210,8 @@ TEST(SpatialDistanceProperty, BulletsHullsNeverAboveFclsMeshesOnThePanda) {
  *  refused the path. The pair detector's normal separates them. */
 TEST(SpatialDistanceProperty, BulletSeparatesTheHandWhereGjkStoppedEarly) {
   const MbmScene scene = loadMbmScene(installedPlugins(), "panda", "table_pick_panda", "0003");
-  const auto fcl = installedPlugins().createCollisionBackend("fcl", *scene.robot, scene.world, {});
+  const auto fcl =
+      installedPlugins().createCollisionBackend("fcl", *scene.robot, scene.world, fclOnTriangles());
   const auto bullet = installedPlugins().createCollisionBackend("bullet", *scene.robot, scene.world, {});
   Eigen::VectorXd q(7);
   q << -0.18724201639034438, 1.1013517368006285, -1.5721741002275729, -0.3426965000828859,
@@ -228,7 +229,8 @@ TEST(SpatialDistanceProperty, BulletSeparatesTheHandWhereGjkStoppedEarly) {
  *  path was reported at 8 mm. Started again from that direction GJK converges. */
 TEST(SpatialDistanceProperty, BulletRestartsGjkWhoseWitnessesBarelySeparate) {
   const MbmScene scene = loadMbmScene(installedPlugins(), "panda", "table_under_pick_panda", "0001");
-  const auto fcl = installedPlugins().createCollisionBackend("fcl", *scene.robot, scene.world, {});
+  const auto fcl =
+      installedPlugins().createCollisionBackend("fcl", *scene.robot, scene.world, fclOnTriangles());
   const auto bullet = installedPlugins().createCollisionBackend("bullet", *scene.robot, scene.world, {});
   Eigen::VectorXd q(7);
   q << -2.510376035717071, -1.5858696840592266, -0.57504649884226589, -1.1047667921153939, 0.51502352809939,

@@ -152,9 +152,13 @@ TEST_P(Conformance, DescribesTheBodiesAndHowTheBackendModelsThem) {
   const std::string text = backend->describe(backend->distance(Eigen::VectorXd::Constant(1, 0.9)));
   EXPECT_NE(text.find(robot->linkName(robot->linkCount() - 1) + " to obstacle 1 (crate)"), std::string::npos)
       << text;
-  // Bullet takes a mesh's convex hull (exact for this cube); FCL keeps the triangles.
-  const bool hull = GetParam() == "bullet";
-  EXPECT_EQ(text.find("by the convex hull of the mesh") != std::string::npos, hull) << text;
+  // Both take a mesh's convex hull by default (exact for this cube); fcl on triangles says nothing.
+  EXPECT_NE(text.find("by the convex hull of the mesh"), std::string::npos) << text;
+  if (GetParam() == "fcl") {
+    auto triangles = registry().createCollisionBackend("fcl", *robot, world, fclOnTriangles());
+    const std::string exact = triangles->describe(triangles->distance(Eigen::VectorXd::Constant(1, 0.9)));
+    EXPECT_EQ(exact.find("convex hull"), std::string::npos) << exact;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Spatial, Conformance, ::testing::Values("fcl", "bullet"));

@@ -286,7 +286,7 @@ void expectBracketsFcl(const std::string& robot_name, const CollisionOptions& op
     const MbmScene scene =
         loadMbmScene(installedPlugins(), robot_name, std::string(kind) + "_" + robot_name, "0001");
     const RobotModel& robot = *scene.robot;
-    const auto fcl = installedPlugins().createCollisionBackend("fcl", robot, scene.world, {});
+    const auto fcl = installedPlugins().createCollisionBackend("fcl", robot, scene.world, fclOnTriangles());
     const spheres::SpheresBackend spheres(robot, scene.world, options);
     const double bound = 2.0 * spheres.largestOverestimate();
     // What the path checker widens the sweep bounds by: the covers reach beyond the links.

@@ -13,4 +13,14 @@ inline const PluginRegistry& installedPlugins() {
   return instance;
 }
 
+/** \brief Options of the fcl backend on meshes' triangles (mesh_model: triangles): the exact
+ *  reference that the approximating models are checked against. */
+inline CollisionOptions fclOnTriangles() {
+  CollisionOptions options;
+  options.parameters =
+      ParameterSet({ParameterSpec{"mesh_model", std::string(), ""}}, "collision_backend.fcl");
+  options.parameters.set("mesh_model", std::string("triangles"), "test");
+  return options;
+}
+
 }  // namespace varplan::test
