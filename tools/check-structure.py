@@ -71,6 +71,7 @@ def plugin_allows(name, header, local):
     helpers = {
         "mesh_loader.h": ("fcl", "bullet", "spheres", "urdf", "mesh_loader"),
         "xml_document.h": ("spheres", "urdf", "xml_document"),
+        "hull_reduction.h": ("fcl", "bullet", "hull_reduction"),
     }
     return name.split("/")[1] in helpers.get(header, ())
 

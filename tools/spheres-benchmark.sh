@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The report of docs/spheres.md: every staged MotionBenchMaker Panda and UR5 problem, one
 # `varplan bench` run (1 seed, the defaults) of the default pipeline with spheres and with
-# bullet, and ompl:RRTConnect+simplifyMax with spheres, every path audited by fcl (the true
-# meshes); then, in a second run, the default pipeline with fcl and with spheres on the first
+# bullet, and ompl:RRTConnect+simplifyMax with spheres, every path audited by fcl on the true
+# meshes (mesh_model: triangles, set for every run: only the audit and default+fcl use fcl, and
+# default+fcl names fcl's default, the hulls, again); then, in a second run, the default pipeline with fcl and with spheres on the first
 # Panda problem of each kind (fcl's mesh queries make a run take a minute: all 56 would take
 # hours here). Usage: bash tools/spheres-benchmark.sh [OUT] (build/spheres-report)
 set -euo pipefail
@@ -19,12 +20,14 @@ omplmax="$omplmax;plugins.solver=none;plugins.shortener=none"
 # Sphere covers are generated once (and cached) before the timed runs.
 $varplan check "${problems[0]}" --set plugins.collision=spheres > /dev/null || true
 $varplan check "$(ls "$out"/mbm/*_ur5_0001.yaml | head -1)" --set plugins.collision=spheres > /dev/null || true
-$varplan bench "${problems[@]}" --seeds 1 --quiet --audit-backend fcl \
+exact="collision_backend.fcl.mesh_model=triangles"
+$varplan bench "${problems[@]}" --seeds 1 --quiet --audit-backend fcl --set "$exact" \
   --pipeline "default+spheres=plugins.collision=spheres" --pipeline "default+bullet=plugins.collision=bullet" \
   --pipeline "ompl:RRTConnect+simplifyMax+spheres=$omplmax;plugins.collision=spheres" \
   --rows "$out/rows.jsonl" --summary "$out/summary.md" > /dev/null
-$varplan bench "${firsts[@]}" --seeds 1 --quiet --audit-backend fcl \
-  --pipeline "default+spheres=plugins.collision=spheres" --pipeline "default+fcl=plugins.collision=fcl" \
+$varplan bench "${firsts[@]}" --seeds 1 --quiet --audit-backend fcl --set "$exact" \
+  --pipeline "default+spheres=plugins.collision=spheres" \
+  --pipeline "default+fcl=plugins.collision=fcl;collision_backend.fcl.mesh_model=convex_hull" \
   --rows "$out/fcl_rows.jsonl" --summary "$out/fcl_summary.md" > /dev/null
 for robot in panda ur5; do
   echo "## MotionBenchMaker $robot (staged problems), audited by fcl"

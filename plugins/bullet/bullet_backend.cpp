@@ -16,7 +16,7 @@
 #include <numeric>
 #include <optional>
 
-#include "hull_reduction.h"
+#include "bullet_kept_hull.h"
 #include "mesh_loader.h"
 
 namespace varplan::bullet_backend {

@@ -12,8 +12,11 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "convex_hull.h"
+#include "fcl_kept_hull.h"
 #include "mesh_loader.h"
 
 namespace varplan::fcl_backend {
@@ -52,6 +55,7 @@ FclBackend::FclBackend(const RobotModel& robot, const World& world, const Collis
     : PartBackend(robot, world, options) {
   const ParameterSet& p = options.parameters;
   hull_meshes_ = !p.has("mesh_model") || p.getString("mesh_model") == kConvexHull;
+  coarse_tolerance_ = p.has("coarse_tolerance") ? p.getDouble("coarse_tolerance") : kDefaultCoarseTolerance;
   buildParts();
 }
 
@@ -62,23 +66,31 @@ std::string FclBackend::approximationOf(const BodyRef&, const Shape& shape) cons
   return mesh && hulled_files_.count(meshKey(*mesh)) ? "convex hull of the mesh" : "";
 }
 
-Geometry FclBackend::meshGeometry(const Mesh& mesh, Aabb& box) {
+Geometry FclBackend::meshGeometry(const Mesh& mesh, Aabb& box, Coarse& coarse) {
   const auto triangles = mesh::loadMesh(mesh.file, mesh.scale);
   for (const Eigen::Vector3d& v : triangles->vertices) box.extend(v);
-  if (hull_meshes_) {
-    if (const std::optional<ConvexHull> hull = convexHull(triangles->vertices)) {
-      hulled_files_.insert(meshKey(mesh));
-      for (const Eigen::Vector3d& v : hull->vertices) box.extend(v);  // grown by roundoff
-      return convexModel(hull->vertices, hull->triangles);
-    }
+  const std::optional<ConvexHull> hull = convexHull(triangles->vertices);
+  if (hull) coarse = coarseHull(hull->vertices);  // holds the mesh either way
+  if (hull && hull_meshes_) {
+    hulled_files_.insert(meshKey(mesh));
+    for (const Eigen::Vector3d& v : hull->vertices) box.extend(v);  // grown by roundoff
+    return convexModel(hull->vertices, hull->triangles);
   }
   return triangleModel(triangles->vertices, triangles->triangles);
+}
+
+FclBackend::Coarse FclBackend::coarseHull(const std::vector<Eigen::Vector3d>& hull) const {
+  const ReducedHull reduced = reduceHull(hull, coarse_tolerance_);
+  // Worth a second query only where it leaves most of the vertices out.
+  if (2 * reduced.vertices.size() > hull.size()) return {};
+  return {convexModel(reduced.vertices, {}), reduced.reach};  // GJK needs only the vertices
 }
 
 Aabb FclBackend::addGeometry(const SolidShape& shape) {
   Aabb box;
   Geometry geometry;
   bool mesh = false;
+  Coarse coarse;
   if (const auto* b = std::get_if<Box>(&shape)) {
     geometry = std::make_shared<fcl::Boxd>(b->size);
   } else if (const auto* s = std::get_if<Sphere>(&shape)) {
@@ -88,7 +100,8 @@ Aabb FclBackend::addGeometry(const SolidShape& shape) {
   } else if (const auto* c = std::get_if<Capsule>(&shape)) {
     geometry = std::make_shared<fcl::Capsuled>(c->radius, c->length);
   } else if (const auto* m = std::get_if<Mesh>(&shape)) {
-    geometry = meshGeometry(*m, box);
+    geometry = meshGeometry(*m, box, coarse);
+    has_coarse_ = has_coarse_ || coarse.shape != nullptr;
     mesh = geometry->getNodeType() != fcl::GEOM_CONVEX;
   } else {
     const auto& prism = std::get<ConvexPrism>(shape);
@@ -105,6 +118,7 @@ Aabb FclBackend::addGeometry(const SolidShape& shape) {
   }
   geometries_.push_back(std::move(geometry));
   is_mesh_.push_back(mesh);
+  coarse_.push_back(std::move(coarse));
   return box;
 }
 
@@ -157,36 +171,43 @@ double gapAlong(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_
   return normal.dot(low_a - high_b);
 }
 
-/** The distance of two FCL geometries; `triangles`: either is a triangle BVH (no depth). */
-PairDistance geometryDistance(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_a,
-                              const fcl::CollisionGeometryd* b, const Eigen::Isometry3d& pose_b,
-                              bool triangles) {
-  PairDistance out;
+/** The distance of two FCL geometries that are apart, or nothing where they touch or
+ *  overlap; `triangles`: either is a triangle BVH. */
+std::optional<PairDistance> separation(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_a,
+                                       const fcl::CollisionGeometryd* b, const Eigen::Isometry3d& pose_b,
+                                       bool triangles) {
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
   request.gjk_solver_type = fcl::GST_INDEP;
   request.distance_tolerance = 1e-10;  // GJK's default 1e-6 overstates cylinder distances by ~1e-6
   fcl::DistanceResultd result;
   fcl::distance(a, pose_a, b, pose_b, request, result);
-  if (result.min_distance > 0.0) {
-    out.distance = result.min_distance;
-    out.point_a = result.nearest_points[0];
-    out.point_b = result.nearest_points[1];
-    // FCL 0.7 returns some mesh-primitive witnesses (mesh-sphere, seen here) in each
-    // object's own frame rather than the world's: keep whichever reading matches the distance.
-    const Eigen::Vector3d local_a = pose_a * out.point_a, local_b = pose_b * out.point_b;
-    const double tolerance = 1e-9 + 1e-6 * result.min_distance;
-    if (std::abs((out.point_a - out.point_b).norm() - result.min_distance) > tolerance &&
-        std::abs((local_a - local_b).norm() - result.min_distance) <= tolerance) {
-      out.point_a = local_a;
-      out.point_b = local_b;
-    }
-    const Eigen::Vector3d gap = out.point_a - out.point_b;
-    if (gap.norm() > 0.0) out.normal = gap.normalized();
-    if (!triangles && gap.norm() > 0.0)
-      out.distance = std::min(out.distance, gapAlong(a, pose_a, b, pose_b, out.normal));
-    return out;
+  if (!(result.min_distance > 0.0)) return std::nullopt;
+  PairDistance out;
+  out.distance = result.min_distance;
+  out.point_a = result.nearest_points[0];
+  out.point_b = result.nearest_points[1];
+  // FCL 0.7 returns some mesh-primitive witnesses (mesh-sphere, seen here) in each
+  // object's own frame rather than the world's: keep whichever reading matches the distance.
+  const Eigen::Vector3d local_a = pose_a * out.point_a, local_b = pose_b * out.point_b;
+  const double tolerance = 1e-9 + 1e-6 * result.min_distance;
+  if (std::abs((out.point_a - out.point_b).norm() - result.min_distance) > tolerance &&
+      std::abs((local_a - local_b).norm() - result.min_distance) <= tolerance) {
+    out.point_a = local_a;
+    out.point_b = local_b;
   }
+  const Eigen::Vector3d gap = out.point_a - out.point_b;
+  if (gap.norm() > 0.0) out.normal = gap.normalized();
+  if (!triangles && gap.norm() > 0.0)
+    out.distance = std::min(out.distance, gapAlong(a, pose_a, b, pose_b, out.normal));
+  return out;
+}
+
+/** The distance of two FCL geometries; `triangles`: either is a triangle BVH (no depth). */
+PairDistance geometryDistance(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_a,
+                              const fcl::CollisionGeometryd* b, const Eigen::Isometry3d& pose_b,
+                              bool triangles) {
+  if (std::optional<PairDistance> apart = separation(a, pose_a, b, pose_b, triangles)) return *apart;
   if (!triangles) {
     // Overlap of convex solids: libccd's signed distance knows the depth, except where its
     // EPA meets a degenerate face and throws (found by tests/plugins/distance_property_test).
@@ -205,6 +226,19 @@ PairDistance FclBackend::pairDistance(int geometry_a, const Eigen::Isometry3d& p
   const auto ia = std::size_t(geometry_a), ib = std::size_t(geometry_b);
   return geometryDistance(geometries_[ia].get(), pose_a, geometries_[ib].get(), pose_b,
                           is_mesh_[ia] || is_mesh_[ib]);
+}
+
+double FclBackend::pairLowerBound(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                                  const Eigen::Isometry3d& pose_b) const {
+  const auto ia = std::size_t(geometry_a), ib = std::size_t(geometry_b);
+  const Coarse &a = coarse_[ia], &b = coarse_[ib];
+  if (!a.shape && !b.shape) return -std::numeric_limits<double>::infinity();
+  const bool triangles = (!a.shape && is_mesh_[ia]) || (!b.shape && is_mesh_[ib]);
+  const std::optional<PairDistance> apart =
+      separation(a.shape ? a.shape.get() : geometries_[ia].get(), pose_a,
+                 b.shape ? b.shape.get() : geometries_[ib].get(), pose_b, triangles);
+  // Overlapping coarse hulls say nothing of the depth: no bound then.
+  return apart ? apart->distance - a.reach - b.reach : -std::numeric_limits<double>::infinity();
 }
 
 bool FclBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,

@@ -27,7 +27,11 @@ namespace varplan::fcl_backend {
  * are conservative, and one query costs microseconds where a heavy mesh's BVH costs
  * milliseconds) or by its triangles (`mesh_model: triangles`: exact for separation; pairs
  * with a triangle mesh have no depth in FCL 0.7 and report 0, depth_known false, with a
- * contact point). A flat mesh, which has no solid hull, keeps its triangles. */
+ * contact point). A flat mesh, which has no solid hull, keeps its triangles. Either way a
+ * mesh's hull also has a coarse hull, as bullet's: the fewer vertices a hull within
+ * `coarse_tolerance` of the whole needs (hull::reduceHull), whose distance less that reach is
+ * a lower bound of the mesh's, so the pair search queries the model only where a pair can
+ * still be the closest and the collision check only where the bound is not positive. */
 class FclBackend final : public PartBackend {
  public:
   FclBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);
@@ -38,6 +42,7 @@ class FclBackend final : public PartBackend {
   /** \brief The `mesh_model` words: a mesh as its hull (the default) or its triangles. */
   static constexpr const char* kConvexHull = "convex_hull";
   static constexpr const char* kTriangles = "triangles";
+  static constexpr double kDefaultCoarseTolerance = 0.01;
 
  protected:
   Aabb addGeometry(const SolidShape& shape) override;
@@ -45,11 +50,23 @@ class FclBackend final : public PartBackend {
                             const Eigen::Isometry3d& pose_b) const override;
   bool pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                     const Eigen::Isometry3d& pose_b) const override;
+  bool hasPairLowerBounds() const override { return has_coarse_; }
+  double pairLowerBound(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
+                        const Eigen::Isometry3d& pose_b) const override;
 
  private:
-  std::shared_ptr<fcl::CollisionGeometry<double>> meshGeometry(const Mesh& mesh, Aabb& box);
+  /** A mesh hull's fewer vertices, and how far the whole hull reaches beyond them. */
+  struct Coarse {
+    std::shared_ptr<fcl::CollisionGeometry<double>> shape;
+    double reach = 0.0;
+  };
+  std::shared_ptr<fcl::CollisionGeometry<double>> meshGeometry(const Mesh& mesh, Aabb& box, Coarse& coarse);
+  Coarse coarseHull(const std::vector<Eigen::Vector3d>& hull) const;
 
   bool hull_meshes_ = true;
+  double coarse_tolerance_ = kDefaultCoarseTolerance;
+  bool has_coarse_ = false;
+  std::vector<Coarse> coarse_;  ///< per geometry; no shape where it has none
   std::vector<std::shared_ptr<fcl::CollisionGeometry<double>>> geometries_;
   std::vector<bool> is_mesh_;           ///< a triangle BVH (no depth in FCL 0.7)
   std::set<std::string> hulled_files_;  ///< mesh files modelled by their hulls

@@ -9,7 +9,11 @@ VARPLAN_REGISTER_PLUGINS(registrar) {
       {varplan::ParameterSpec{"mesh_model", std::string(FclBackend::kConvexHull),
                               "a mesh as its convex hull (contains it: conservative, fast) or its triangles "
                               "(exact, milliseconds a query on heavy meshes)"}
-           .oneOf({FclBackend::kConvexHull, FclBackend::kTriangles})},
+           .oneOf({FclBackend::kConvexHull, FclBackend::kTriangles}),
+       varplan::ParameterSpec{"coarse_tolerance", FclBackend::kDefaultCoarseTolerance,
+                              "a mesh's hull also gets a coarse hull within this (world units) of it, whose "
+                              "cheaper lower bound skips pairs that cannot be the closest; 0: none"}
+           .atLeast(0.0)},
       [](const varplan::RobotModel& robot, const varplan::World& world,
          const varplan::CollisionOptions& options) {
         return std::make_unique<FclBackend>(robot, world, options);

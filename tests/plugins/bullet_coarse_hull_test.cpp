@@ -8,7 +8,7 @@
 #include <iostream>
 #include <random>
 
-#include "hull_reduction.h"
+#include "bullet_kept_hull.h"
 #include "support/installed_plugins.h"
 #include "support/mbm_scene.h"
 

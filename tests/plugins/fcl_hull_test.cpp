@@ -2,7 +2,8 @@
 // that keep every point inside (checked here with our own plane test), refuses flat point
 // sets, and fcl's default model (hulls) never reports more distance than its exact one
 // (triangles), never misses a collision of it, on the Panda's and the UR5's meshes in
-// MotionBenchMaker scenes; the largest difference is printed (docs/spatial.md).
+// MotionBenchMaker scenes; the largest difference is printed (docs/spatial.md). The coarse
+// hulls' lower bounds change no least distance and no verdict of either model.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -128,6 +129,52 @@ void expectHullsConservative(const std::string& robot_name, const std::vector<st
 TEST(FclMeshHulls, NeverReportMoreDistanceNorMissACollisionOfTheTriangles) {
   expectHullsConservative("panda", {"bookshelf_small_panda", "cage_panda"}, 300);
   expectHullsConservative("ur5", {"table_pick_ur5", "bookshelf_tall_ur5"}, 150);
+}
+
+CollisionOptions fclOptions(const std::string& mesh_model, double coarse_tolerance) {
+  CollisionOptions options;
+  options.parameters = ParameterSet(
+      {ParameterSpec{"mesh_model", std::string(), ""}, ParameterSpec{"coarse_tolerance", 0.0, ""}},
+      "collision_backend.fcl");
+  options.parameters.set("mesh_model", mesh_model, "test");
+  options.parameters.set("coarse_tolerance", coarse_tolerance, "test");
+  return options;
+}
+
+/** Random Panda configurations in two scene kinds, for each mesh model: the coarse hulls'
+ *  lower bounds leave the least distance and the verdict as the search without them. */
+TEST(FclCoarseHulls, LeaveTheLeastDistanceAndTheVerdictAsTheModelWithoutThemGives) {
+  std::mt19937 rng(20261220);
+  int compared = 0, colliding = 0;
+  for (const std::string model : {"convex_hull", "triangles"}) {
+    for (const char* kind : {"bookshelf_small_panda", "table_pick_panda"}) {
+      const MbmScene scene = loadMbmScene(installedPlugins(), "panda", kind, "0001");
+      const RobotModel& robot = *scene.robot;
+      const auto whole =
+          installedPlugins().createCollisionBackend("fcl", robot, scene.world, fclOptions(model, 0));
+      const auto coarse =
+          installedPlugins().createCollisionBackend("fcl", robot, scene.world, fclOptions(model, 0.01));
+      for (int k = 0; k < 250; ++k) {
+        Eigen::VectorXd q(robot.dof());
+        for (int j = 0; j < q.size(); ++j) {
+          q[j] = std::uniform_real_distribution<double>(robot.jointLimit(j).lower,
+                                                        robot.jointLimit(j).upper)(rng);
+        }
+        const DistanceResult expected = whole->distance(q), got = coarse->distance(q);
+        ASSERT_EQ(coarse->inCollision(q), whole->inCollision(q))
+            << model << " " << kind << " q " << q.transpose();
+        if (expected.distance <= 0.0) {
+          ++colliding;
+          ASSERT_LE(got.distance, 0.0) << model << " " << kind << " q " << q.transpose();
+          continue;
+        }
+        ++compared;
+        ASSERT_NEAR(got.distance, expected.distance, 1e-9) << model << " " << kind << " q " << q.transpose();
+      }
+    }
+  }
+  EXPECT_GT(compared, 500);
+  EXPECT_GT(colliding, 100);
 }
 
 }  // namespace

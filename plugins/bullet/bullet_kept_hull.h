@@ -1,0 +1,14 @@
+#pragma once
+/** \file
+ * \brief The shared hull reduction, with Bullet's GJK measuring the kept hull.
+ */
+#include "hull_reduction.h"
+
+namespace varplan::bullet_backend {
+
+using hull::ReducedHull;
+
+/** \brief hull::reduceHull with Bullet's GJK for the point-to-kept-hull distances. */
+ReducedHull reduceHull(const std::vector<Eigen::Vector3d>& hull, double tolerance);
+
+}  // namespace varplan::bullet_backend
