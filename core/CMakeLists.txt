@@ -33,6 +33,7 @@ add_library(varplan_core SHARED
   src/pipeline/world_loader.cpp
   src/plugin/boundary_value_problem.cpp
   src/plugin/collision_backend.cpp
+  src/plugin/query_context.cpp
   src/plugin/errors.cpp
   src/plugin/geometry.cpp
   src/plugin/parameters.cpp

@@ -71,6 +71,7 @@ add_executable(varplan_tests ${thread_test_sources}
   core/adversarial_certificate_test.cpp
   core/path_checker_test.cpp
   core/path_utils_test.cpp
+  core/query_context_test.cpp
   core/planar_geometry_test.cpp
   core/plugin_faults_test.cpp
   core/input_file_test.cpp

@@ -74,12 +74,18 @@ std::vector<Eigen::Isometry3d> PlanarChainModel::linkPoses(const Configuration& 
 
 Eigen::Matrix3Xd PlanarChainModel::pointJacobian(const Configuration& q, int link,
                                                  const Eigen::Vector3d& point) const {
+  return pointJacobianAt(q, linkPoses(q), link, point);
+}
+
+Eigen::Matrix3Xd PlanarChainModel::pointJacobianAt(const Configuration&,
+                                                   const std::vector<Eigen::Isometry3d>& link_poses, int link,
+                                                   const Eigen::Vector3d& point) const {
   Eigen::Matrix3Xd jacobian = Eigen::Matrix3Xd::Zero(3, dof());
-  const std::vector<Eigen::Vector2d> joints = jointPositions(q);
   for (int j = 0; j <= link; ++j) {
-    // Revolute about +z through joint j: v = z x (p - o_j).
-    jacobian(0, j) = -(point.y() - joints[j].y());
-    jacobian(1, j) = point.x() - joints[j].x();
+    // Revolute about +z through joint j, the origin of link j's frame: v = z x (p - o_j).
+    const Eigen::Vector3d& joint = link_poses[std::size_t(j)].translation();
+    jacobian(0, j) = -(point.y() - joint.y());
+    jacobian(1, j) = point.x() - joint.x();
   }
   return jacobian;
 }

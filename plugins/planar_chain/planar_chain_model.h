@@ -34,6 +34,8 @@ class PlanarChainModel final : public RobotModel {
   std::vector<Eigen::Isometry3d> linkPoses(const Configuration& q) const override;
   Eigen::Matrix3Xd pointJacobian(const Configuration& q, int link,
                                  const Eigen::Vector3d& point) const override;
+  Eigen::Matrix3Xd pointJacobianAt(const Configuration& q, const std::vector<Eigen::Isometry3d>& link_poses,
+                                   int link, const Eigen::Vector3d& point) const override;
   const std::vector<std::pair<int, int>>& selfCollisionPairs() const override { return self_pairs_; }
   Eigen::VectorXd sweepBounds() const override;
   bool isPlanar() const override { return true; }

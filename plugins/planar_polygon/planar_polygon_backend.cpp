@@ -106,9 +106,9 @@ void keepCloser(DistanceResult& best, const ConvexDistance& d, double padding, c
   best.normal = Eigen::Vector3d(d.normal.x(), d.normal.y(), 0.0);
 }
 
-DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
-                                           double ignore_above) const {
-  thread_local Scratch scratch;
+DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>& link_poses,
+                                           QueryContext& context, double stop_at, double ignore_above) const {
+  Scratch& scratch = context.scratch<Scratch>(this);
   pose(link_poses, scratch);
   const double pad = options().padding;
   DistanceResult best;
@@ -161,14 +161,16 @@ DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>&
   return best;
 }
 
-DistanceResult PlanarPolygonBackend::doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const {
+DistanceResult PlanarPolygonBackend::doDistance(const std::vector<Eigen::Isometry3d>& link_poses,
+                                                QueryContext& context) const {
   const double infinity = std::numeric_limits<double>::infinity();
-  return query(link_poses, -infinity, infinity);
+  return query(link_poses, context, -infinity, infinity);
 }
 
-bool PlanarPolygonBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const {
+bool PlanarPolygonBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses,
+                                         QueryContext& context) const {
   // Only pairs that may touch matter: a box gap above zero cannot hide a collision.
-  return query(link_poses, 0.0, std::nextafter(0.0, 1.0)).distance <= 0.0;
+  return query(link_poses, context, 0.0, std::nextafter(0.0, 1.0)).distance <= 0.0;
 }
 
 }  // namespace varplan::planar_polygon

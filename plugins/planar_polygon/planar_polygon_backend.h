@@ -23,8 +23,9 @@ class PlanarPolygonBackend final : public CollisionBackend {
   std::string name() const override { return "planar_polygon"; }
 
  protected:
-  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const override;
-  bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const override;
+  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses,
+                            QueryContext& context) const override;
+  bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const override;
 
  private:
   struct Piece {
@@ -42,8 +43,8 @@ class PlanarPolygonBackend final : public CollisionBackend {
   void pose(const std::vector<Eigen::Isometry3d>& link_poses, Scratch& scratch) const;
   /** Least distance; stops as soon as a pair is at or below `stop_at`, and skips pairs
    *  whose bounding boxes are at least `ignore_above` apart. */
-  DistanceResult query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
-                       double ignore_above) const;
+  DistanceResult query(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context,
+                       double stop_at, double ignore_above) const;
 
   std::vector<Piece> robot_pieces_;
   std::vector<Piece> obstacle_pieces_;

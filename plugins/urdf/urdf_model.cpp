@@ -110,8 +110,12 @@ Eigen::VectorXd UrdfModel::sweepBoundsAt(const std::vector<Eigen::Isometry3d>& p
 
 Eigen::Matrix3Xd UrdfModel::pointJacobian(const Configuration& q, int link,
                                           const Eigen::Vector3d& point) const {
+  return pointJacobianAt(q, linkPoses(q), link, point);
+}
+
+Eigen::Matrix3Xd UrdfModel::pointJacobianAt(const Configuration&, const std::vector<Eigen::Isometry3d>& poses,
+                                            int link, const Eigen::Vector3d& point) const {
   Eigen::Matrix3Xd jacobian = Eigen::Matrix3Xd::Zero(3, dof());
-  const std::vector<Eigen::Isometry3d> poses = linkPoses(q);
   for (int mover : moving_joints_.at(std::size_t(link))) {
     const LinkNode& node = spec_.links[std::size_t(mover)];
     const Eigen::Isometry3d& frame = poses[std::size_t(mover)];  // the joint frame after its motion

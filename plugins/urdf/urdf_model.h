@@ -62,6 +62,8 @@ class UrdfModel final : public RobotModel {
   std::vector<Eigen::Isometry3d> linkPoses(const Configuration& q) const override;
   Eigen::Matrix3Xd pointJacobian(const Configuration& q, int link,
                                  const Eigen::Vector3d& point) const override;
+  Eigen::Matrix3Xd pointJacobianAt(const Configuration& q, const std::vector<Eigen::Isometry3d>& link_poses,
+                                   int link, const Eigen::Vector3d& point) const override;
   const std::vector<std::pair<int, int>>& selfCollisionPairs() const override { return self_pairs_; }
   Eigen::VectorXd sweepBounds() const override { return sweep_; }
   Eigen::VectorXd sweepBoundsAt(const std::vector<Eigen::Isometry3d>& link_poses) const override;

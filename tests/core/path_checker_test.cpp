@@ -110,7 +110,7 @@ class ReachingBackend final : public CollisionBackend {
   double robotModelReach() const override { return reach_; }
 
  protected:
-  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& poses) const override {
+  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& poses, QueryContext&) const override {
     const Eigen::Matrix3d& r = poses[0].linear();
     const double q = std::atan2(r(1, 0), r(0, 0));
     DistanceResult result;

@@ -66,7 +66,7 @@ class NanBackend final : public CollisionBackend {
   std::string name() const override { return "nan_backend"; }
 
  protected:
-  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>&) const override {
+  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>&, QueryContext&) const override {
     DistanceResult result;
     result.distance = NAN;
     return result;
@@ -96,9 +96,10 @@ class FailingMidwayBackend final : public CollisionBackend {
   std::string name() const override { return "fails_midway"; }
 
  protected:
-  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const override {
+  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses,
+                            QueryContext& context) const override {
     if (++*calls_ == fail_at_) throw std::runtime_error("lost its BVH");
-    return exact_.distanceAt(link_poses);
+    return exact_.distanceAt(link_poses, context);
   }
 
  private:

@@ -36,8 +36,23 @@ auto namingFaults(const CollisionBackend& backend, Query&& query) {
   }
 }
 
+namespace {
+
+/** The context of the calls that pass none: one per thread, as the calls may come from any. */
+QueryContext& threadContext() {
+  thread_local QueryContext context;
+  return context;
+}
+
+}  // namespace
+
 DistanceResult CollisionBackend::distanceAt(const std::vector<Eigen::Isometry3d>& link_poses) const {
-  DistanceResult result = namingFaults(*this, [&] { return doDistance(link_poses); });
+  return distanceAt(link_poses, threadContext());
+}
+
+DistanceResult CollisionBackend::distanceAt(const std::vector<Eigen::Isometry3d>& link_poses,
+                                            QueryContext& context) const {
+  DistanceResult result = namingFaults(*this, [&] { return doDistance(link_poses, context); });
   // A plugin's fault, never to be read as "far away": NaN compares false with every floor.
   if (std::isnan(result.distance)) {
     throw std::runtime_error("collision backend '" + name() + "' returned a distance that is not a number");
@@ -46,9 +61,15 @@ DistanceResult CollisionBackend::distanceAt(const std::vector<Eigen::Isometry3d>
 }
 
 DistanceResult CollisionBackend::distance(const Configuration& q, bool with_gradient) const {
+  return distance(q, threadContext(), with_gradient);
+}
+
+DistanceResult CollisionBackend::distance(const Configuration& q, QueryContext& context,
+                                          bool with_gradient) const {
   validate(q);
-  DistanceResult result = distanceAt(robot_.linkPoses(q));
-  if (with_gradient) result.gradient = distanceGradient(robot_, q, result);
+  const std::vector<Eigen::Isometry3d>& poses = context.linkPoses(robot_, q);
+  DistanceResult result = distanceAt(poses, context);
+  if (with_gradient) result.gradient = distanceGradient(robot_, q, context.linkPoses(robot_, q), result);
   if (with_gradient && !result.gradient.allFinite()) {
     throw std::runtime_error("collision backend '" + name() + "' returned a gradient that is not a number");
   }
@@ -56,8 +77,12 @@ DistanceResult CollisionBackend::distance(const Configuration& q, bool with_grad
 }
 
 bool CollisionBackend::inCollision(const Configuration& q) const {
+  return inCollision(q, threadContext());
+}
+
+bool CollisionBackend::inCollision(const Configuration& q, QueryContext& context) const {
   validate(q);
-  return namingFaults(*this, [&] { return doInCollision(robot_.linkPoses(q)); });
+  return namingFaults(*this, [&] { return doInCollision(context.linkPoses(robot_, q), context); });
 }
 
 std::string CollisionBackend::approximationOf(const BodyRef&, const Shape&) const {
@@ -105,21 +130,28 @@ std::string CollisionBackend::describe(const DistanceResult& result) const {
   return text;
 }
 
-bool CollisionBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const {
-  return doDistance(link_poses).distance <= 0.0;
+bool CollisionBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses,
+                                     QueryContext& context) const {
+  return doDistance(link_poses, context).distance <= 0.0;
+}
+
+Eigen::VectorXd distanceGradient(const RobotModel& robot, const Configuration& q,
+                                 const std::vector<Eigen::Isometry3d>& link_poses,
+                                 const DistanceResult& result) {
+  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(robot.dof());
+  if (result.body_a.kind != BodyRef::Kind::RobotLink) return gradient;
+  auto jacobian = [&](const BodyRef& body, const Eigen::Vector3d& point) {
+    return robot.pointJacobianAt(q, link_poses, body.index, point);
+  };
+  gradient = (result.normal.transpose() * jacobian(result.body_a, result.point_a)).transpose();
+  if (result.body_b.kind == BodyRef::Kind::RobotLink)
+    gradient -= (result.normal.transpose() * jacobian(result.body_b, result.point_b)).transpose();
+  return gradient;
 }
 
 Eigen::VectorXd distanceGradient(const RobotModel& robot, const Configuration& q,
                                  const DistanceResult& result) {
-  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(robot.dof());
-  if (result.body_a.kind != BodyRef::Kind::RobotLink) return gradient;
-  gradient =
-      (result.normal.transpose() * robot.pointJacobian(q, result.body_a.index, result.point_a)).transpose();
-  if (result.body_b.kind == BodyRef::Kind::RobotLink) {
-    gradient -=
-        (result.normal.transpose() * robot.pointJacobian(q, result.body_b.index, result.point_b)).transpose();
-  }
-  return gradient;
+  return distanceGradient(robot, q, robot.linkPoses(q), result);
 }
 
 }  // namespace varplan

@@ -1,11 +1,23 @@
 #include "varplan/plugin/robot_model.h"
 
+#include <atomic>
+
 namespace varplan {
 
 RobotModel::~RobotModel() = default;
 
+std::uint64_t RobotModel::nextInstanceId() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
 Eigen::VectorXd RobotModel::sweepBoundsAt(const std::vector<Eigen::Isometry3d>&) const {
   return sweepBounds();
+}
+
+Eigen::Matrix3Xd RobotModel::pointJacobianAt(const Configuration& q, const std::vector<Eigen::Isometry3d>&,
+                                             int link, const Eigen::Vector3d& point) const {
+  return pointJacobian(q, link, point);
 }
 
 bool RobotModel::withinLimits(const Configuration& q) const {

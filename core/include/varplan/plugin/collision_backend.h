@@ -7,6 +7,7 @@
 
 #include "varplan/plugin/geometry.h"
 #include "varplan/plugin/parameters.h"
+#include "varplan/plugin/query_context.h"
 #include "varplan/plugin/robot_model.h"
 
 namespace varplan {
@@ -46,7 +47,9 @@ struct CollisionOptions {
  *
  * Immutable after construction; queries are const and thread-safe. The robot
  * model must outlive the backend. Public methods validate the configuration and
- * then call the protected hooks that each backend implements.
+ * then call the protected hooks that each backend implements. What a query computes
+ * and keeps (link poses, scratch) lives in a QueryContext the caller passes, one per
+ * thread; the calls without one use a context of the calling thread.
  */
 class CollisionBackend {
  public:
@@ -54,12 +57,16 @@ class CollisionBackend {
   CollisionBackend(const CollisionBackend&) = delete;
   CollisionBackend& operator=(const CollisionBackend&) = delete;
 
-  /** \brief Least signed distance over robot-obstacle, robot-bounds and checked self pairs. */
+  /** \brief Least signed distance over robot-obstacle, robot-bounds and checked self pairs;
+   *  the gradient from the same link poses. */
+  DistanceResult distance(const Configuration& q, QueryContext& context, bool with_gradient = false) const;
   DistanceResult distance(const Configuration& q, bool with_gradient = false) const;
   /** \brief Whether any checked pair touches or overlaps (distance <= 0). */
+  bool inCollision(const Configuration& q, QueryContext& context) const;
   bool inCollision(const Configuration& q) const;
   /** \brief distance() given link poses already computed (robot().linkPoses(q)), without the
    *  gradient: lets one backend wrap another, and callers that hold the poses reuse them. */
+  DistanceResult distanceAt(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const;
   DistanceResult distanceAt(const std::vector<Eigen::Isometry3d>& link_poses) const;
 
   const RobotModel& robot() const { return robot_; }
@@ -86,10 +93,12 @@ class CollisionBackend {
  protected:
   CollisionBackend(const RobotModel& robot, World world, CollisionOptions options);
 
-  /** \brief Least distance, given the link poses of q; gradient is left to the caller. */
-  virtual DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const = 0;
+  /** \brief Least distance, given the link poses of q; gradient is left to the caller. Scratch
+   *  buffers come from the context (context.scratch<T>(this)). */
+  virtual DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses,
+                                    QueryContext& context) const = 0;
   /** \brief Boolean check; backends may override with an early-exit test. */
-  virtual bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const;
+  virtual bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const;
 
  private:
   void validate(const Configuration& q) const;
@@ -100,7 +109,11 @@ class CollisionBackend {
 };
 
 /** \brief dd/dq from the witness points, the normal and the links' point Jacobians:
- *  n^T (J_a(p_a) - J_b(p_b)), with J_b = 0 for obstacles and bounds. */
+ *  n^T (J_a(p_a) - J_b(p_b)), with J_b = 0 for obstacles and bounds; the Jacobians from the
+ *  link poses of q given (RobotModel::pointJacobianAt). */
+Eigen::VectorXd distanceGradient(const RobotModel& robot, const Configuration& q,
+                                 const std::vector<Eigen::Isometry3d>& link_poses,
+                                 const DistanceResult& result);
 Eigen::VectorXd distanceGradient(const RobotModel& robot, const Configuration& q,
                                  const DistanceResult& result);
 

@@ -2,6 +2,7 @@
 /** \file
  * \brief The robot-model interface: joints, kinematics and collision bodies.
  */
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -37,6 +38,10 @@ class RobotModel {
  public:
   virtual ~RobotModel();
 
+  /** \brief A number no other model built in this process has (a copy shares it): what a
+   *  QueryContext keys its link poses by, since an address may be reused by a later model. */
+  std::uint64_t instanceId() const { return instance_id_; }
+
   /** \brief Number of joints (degrees of freedom). */
   virtual int dof() const = 0;
   virtual JointKind jointKind(int joint) const = 0;
@@ -56,6 +61,12 @@ class RobotModel {
    *  \param point world coordinates of the point at configuration q. */
   virtual Eigen::Matrix3Xd pointJacobian(const Configuration& q, int link,
                                          const Eigen::Vector3d& point) const = 0;
+  /** \brief pointJacobian() given the link poses of q (linkPoses(q)), for callers that hold
+   *  them: a model that builds its Jacobians from link poses overrides this and spares the
+   *  forward kinematics. Default: pointJacobian(q, link, point). */
+  virtual Eigen::Matrix3Xd pointJacobianAt(const Configuration& q,
+                                           const std::vector<Eigen::Isometry3d>& link_poses, int link,
+                                           const Eigen::Vector3d& point) const;
 
   /** \brief Pairs of links (a < b) checked against each other for self-collision. */
   virtual const std::vector<std::pair<int, int>>& selfCollisionPairs() const = 0;
@@ -80,6 +91,10 @@ class RobotModel {
   bool withinLimits(const Configuration& q) const;
   /** \brief jointName() of every joint, in configuration order. */
   std::vector<std::string> jointNames() const;
+
+ private:
+  static std::uint64_t nextInstanceId();
+  std::uint64_t instance_id_ = nextInstanceId();
 };
 
 }  // namespace varplan

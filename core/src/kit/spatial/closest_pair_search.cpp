@@ -28,14 +28,10 @@ RobotPartIndex::RobotPartIndex(const RobotModel& robot, const std::function<int(
 DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vector<Aabb>& obstacle_boxes,
                            const std::vector<std::pair<int, int>>& self_pairs, double padding,
                            const std::function<DistanceResult(const CandidatePair&, double best)>& exact,
-                           double stop_at, double ignore_above,
+                           PairQueue& queue, double stop_at, double ignore_above,
                            const std::function<double(const CandidatePair&)>& refine) {
-  struct Bounded {
-    double lower;
-    CandidatePair pair;
-    bool refined = false;
-  };
-  thread_local std::vector<Bounded> candidates;
+  using Bounded = PairQueue::Entry;
+  std::vector<Bounded>& candidates = queue.entries;
   candidates.clear();
   for (std::size_t a = 0; a < robot_boxes.size(); ++a) {
     for (std::size_t o = 0; o < obstacle_boxes.size(); ++o) {

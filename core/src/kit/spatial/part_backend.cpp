@@ -69,21 +69,22 @@ void PartBackend::buildParts() {
   self_pairs_ = index.self_pairs;
 }
 
-void PartBackend::poseRobotParts(const std::vector<Eigen::Isometry3d>& link_poses,
-                                 std::vector<Eigen::Isometry3d>& poses, std::vector<Aabb>& boxes) const {
-  poses.clear();
-  boxes.clear();
+PartBackend::Scratch& PartBackend::poseRobotParts(const std::vector<Eigen::Isometry3d>& link_poses,
+                                                  QueryContext& context) const {
+  Scratch& scratch = context.scratch<Scratch>(this);
+  scratch.poses.clear();
+  scratch.boxes.clear();
   for (const Placed& part : robot_parts_) {
-    poses.push_back(link_poses[std::size_t(part.owner.index)] * part.pose);
-    boxes.push_back(part.box.transformed(poses.back()));
+    scratch.poses.push_back(link_poses[std::size_t(part.owner.index)] * part.pose);
+    scratch.boxes.push_back(part.box.transformed(scratch.poses.back()));
   }
+  return scratch;
 }
 
-DistanceResult PartBackend::query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
-                                  double ignore_above) const {
-  thread_local std::vector<Eigen::Isometry3d> poses;
-  thread_local std::vector<Aabb> boxes;
-  poseRobotParts(link_poses, poses, boxes);
+DistanceResult PartBackend::query(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context,
+                                  double stop_at, double ignore_above) const {
+  Scratch& scratch = poseRobotParts(link_poses, context);
+  const std::vector<Eigen::Isometry3d>& poses = scratch.poses;
   const double padding = options().padding;
   struct Posed {
     const Placed& a;
@@ -116,11 +117,14 @@ DistanceResult PartBackend::query(const std::vector<Eigen::Isometry3d>& link_pos
   };
   const std::function<double(const CandidatePair&)> refine =
       hasPairLowerBounds() ? std::function<double(const CandidatePair&)>(lower) : nullptr;
-  return closestPair(boxes, obstacle_boxes_, self_pairs_, padding, exact, stop_at, ignore_above, refine);
+  return closestPair(scratch.boxes, obstacle_boxes_, self_pairs_, padding, exact, scratch.queue, stop_at,
+                     ignore_above, refine);
 }
 
-DistanceResult PartBackend::doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const {
-  return query(link_poses, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+DistanceResult PartBackend::doDistance(const std::vector<Eigen::Isometry3d>& link_poses,
+                                       QueryContext& context) const {
+  return query(link_poses, context, -std::numeric_limits<double>::infinity(),
+               std::numeric_limits<double>::infinity());
 }
 
 bool PartBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
@@ -128,13 +132,14 @@ bool PartBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, 
   return pairDistance(geometry_a, pose_a, geometry_b, pose_b).distance <= 0.0;
 }
 
-bool PartBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const {
-  if (options().padding > 0.0) return query(link_poses, 0.0, 0.0).distance <= 0.0;
+bool PartBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses,
+                                QueryContext& context) const {
+  if (options().padding > 0.0) return query(link_poses, context, 0.0, 0.0).distance <= 0.0;
   // Unpadded: a boolean test on the pairs whose boxes overlap, and that a backend's cheaper
   // lower bound, where it has one, does not already keep apart.
-  thread_local std::vector<Eigen::Isometry3d> poses;
-  thread_local std::vector<Aabb> boxes;
-  poseRobotParts(link_poses, poses, boxes);
+  const Scratch& scratch = poseRobotParts(link_poses, context);
+  const std::vector<Eigen::Isometry3d>& poses = scratch.poses;
+  const std::vector<Aabb>& boxes = scratch.boxes;
   const bool bounded = hasPairLowerBounds();
   auto collides = [&](const Aabb& box_a, int geometry_a, const Eigen::Isometry3d& pose_a, const Aabb& box_b,
                       int geometry_b, const Eigen::Isometry3d& pose_b) {

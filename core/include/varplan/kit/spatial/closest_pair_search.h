@@ -36,6 +36,16 @@ struct CandidatePair {
   bool self;
 };
 
+/** \brief The pair search's queue, kept by the caller (in a QueryContext) between searches. */
+struct PairQueue {
+  struct Entry {
+    double lower;  ///< a lower bound of the pair's padded distance
+    CandidatePair pair;
+    bool refined = false;  ///< lower is refine()'s bound already
+  };
+  std::vector<Entry> entries;
+};
+
 /** \brief Least distance over robot-obstacle and self pairs.
  *
  * `exact(pair, best)` returns the padded signed distance of one pair with its witnesses, or any
@@ -48,11 +58,12 @@ struct CandidatePair {
  * `refine(pair)`, when given, is a cheaper lower bound of the padded distance than exact()
  * (of coarser geometry, say): a pair that reaches the front of the queue is first given
  * the larger of its two bounds and queued again, and gets its exact query only if it is
- * still in front, so pairs that the finer bound rules out never get one. */
+ * still in front, so pairs that the finer bound rules out never get one. `queue` is working
+ * memory, cleared first. */
 DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vector<Aabb>& obstacle_boxes,
                            const std::vector<std::pair<int, int>>& self_pairs, double padding,
                            const std::function<DistanceResult(const CandidatePair&, double best)>& exact,
-                           double stop_at = -std::numeric_limits<double>::infinity(),
+                           PairQueue& queue, double stop_at = -std::numeric_limits<double>::infinity(),
                            double ignore_above = std::numeric_limits<double>::infinity(),
                            const std::function<double(const CandidatePair&)>& refine = nullptr);
 

@@ -86,8 +86,9 @@ class PartBackend : public CollisionBackend {
   virtual bool pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                             const Eigen::Isometry3d& pose_b) const;
 
-  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses) const override;
-  bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses) const override;
+  DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses,
+                            QueryContext& context) const override;
+  bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const override;
 
  private:
   struct Placed {
@@ -96,10 +97,15 @@ class PartBackend : public CollisionBackend {
     Eigen::Isometry3d pose;  ///< link frame (robot parts) or world frame (obstacle parts)
     Aabb box;                ///< in the geometry's frame
   };
-  void poseRobotParts(const std::vector<Eigen::Isometry3d>& link_poses, std::vector<Eigen::Isometry3d>& poses,
-                      std::vector<Aabb>& boxes) const;
-  DistanceResult query(const std::vector<Eigen::Isometry3d>& link_poses, double stop_at,
-                       double ignore_above) const;
+  /** The robot parts posed at one configuration, and the pair queue: a query's working memory. */
+  struct Scratch {
+    std::vector<Eigen::Isometry3d> poses;
+    std::vector<Aabb> boxes;  ///< world frame
+    PairQueue queue;
+  };
+  Scratch& poseRobotParts(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const;
+  DistanceResult query(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context,
+                       double stop_at, double ignore_above) const;
 
   std::vector<Placed> robot_parts_;
   std::vector<Placed> obstacle_parts_;
