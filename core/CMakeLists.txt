@@ -1,4 +1,5 @@
 add_library(varplan_core SHARED
+  src/kit/broad_phase/self_pair_tree.cpp
   src/kit/loading/input_file.cpp
   src/kit/loading/mesh_uri.cpp
   src/kit/loading/source_locator.cpp

@@ -72,6 +72,7 @@ add_executable(varplan_tests ${thread_test_sources}
   core/path_checker_test.cpp
   core/path_utils_test.cpp
   core/query_context_test.cpp
+  core/self_pair_tree_test.cpp
   core/planar_geometry_test.cpp
   core/plugin_faults_test.cpp
   core/input_file_test.cpp
@@ -296,6 +297,12 @@ if(VARPLAN_BUILD_BENCHMARKS)
   target_link_libraries(relaxation_benchmark PRIVATE
     varplan_planar_chain_model varplan_planar_polygon_backend benchmark::benchmark)
   add_dependencies(relaxation_benchmark varplan_plugins)
+  find_package(SUNDIALS 6 REQUIRED COMPONENTS nvecserial sunmatrixband sunlinsolband)
+  add_executable(relaxation_parts_benchmark benchmarks/relaxation_parts_benchmark.cpp)
+  target_include_directories(relaxation_parts_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(relaxation_parts_benchmark PRIVATE
+    varplan_planar_chain_model varplan_planar_polygon_backend benchmark::benchmark
+    SUNDIALS::nvecserial SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband)
   add_executable(spatial_distance_benchmark benchmarks/spatial_distance_benchmark.cpp)
   target_include_directories(spatial_distance_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(spatial_distance_benchmark PRIVATE ${test_defs})

@@ -44,12 +44,36 @@ double boxGap(const Point& alo, const Point& ahi, const Point& blo, const Point&
   return gap.norm();
 }
 
+/** A lower bound of a pair's padded signed distance from its box gap: none when the boxes
+ *  overlap, since the pieces may then overlap by as much as their boxes allow. */
+double lowerBound(double box_gap, double padding) {
+  return box_gap > 0.0 ? box_gap - padding : -std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
 
 struct PlanarPolygonBackend::Scratch {
   std::vector<Point> vertices;
   std::vector<PosedPiece> pieces;
+  std::vector<Point> lo, hi;  ///< the pieces' boxes, for the self-pair tree
+  SelfPairTree<2>::Boxes tree;
 };
+
+namespace {
+
+/** Every piece pair of the link pairs the robot asks to check. */
+std::vector<std::pair<int, int>> pieceSelfPairs(const RobotModel& robot,
+                                                const std::vector<std::vector<int>>& pieces_of_link) {
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto& [link_a, link_b] : robot.selfCollisionPairs()) {
+    for (int pa : pieces_of_link[static_cast<std::size_t>(link_a)]) {
+      for (int pb : pieces_of_link[static_cast<std::size_t>(link_b)]) pairs.emplace_back(pa, pb);
+    }
+  }
+  return pairs;
+}
+
+}  // namespace
 
 PlanarPolygonBackend::PlanarPolygonBackend(const RobotModel& robot, const World& world,
                                            const CollisionOptions& options)
@@ -75,6 +99,14 @@ PlanarPolygonBackend::PlanarPolygonBackend(const RobotModel& robot, const World&
       obstacle_pieces_.push_back({{BodyRef::Kind::Obstacle, static_cast<int>(i), 0}, std::move(convex)});
     }
   }
+  // The tree counts allowed pairs in a (pieces + 1)^2 table.
+  constexpr std::size_t kMaxPieces = 4096;
+  if (robot_pieces_.size() > kMaxPieces) {
+    throw InputError("robot", "planar_polygon backend: the robot's bodies split into " +
+                                  std::to_string(robot_pieces_.size()) + " convex pieces; at most " +
+                                  std::to_string(kMaxPieces) + " are supported");
+  }
+  self_pairs_.emplace(static_cast<int>(robot_pieces_.size()), pieceSelfPairs(robot, pieces_of_link_));
 }
 
 void PlanarPolygonBackend::pose(const std::vector<Eigen::Isometry3d>& link_poses, Scratch& scratch) const {
@@ -91,6 +123,13 @@ void PlanarPolygonBackend::pose(const std::vector<Eigen::Isometry3d>& link_poses
     boxOf(std::span<const Point>(scratch.vertices).subspan(first, posed.count), posed.lo, posed.hi);
     scratch.pieces.push_back(posed);
   }
+  scratch.lo.resize(scratch.pieces.size());
+  scratch.hi.resize(scratch.pieces.size());
+  for (std::size_t k = 0; k < scratch.pieces.size(); ++k) {
+    scratch.lo[k] = scratch.pieces[k].lo;
+    scratch.hi[k] = scratch.pieces[k].hi;
+  }
+  self_pairs_->setBoxes(scratch.lo, scratch.hi, scratch.tree);
 }
 
 /** Keeps the pair if it is closer than the best so far. */
@@ -138,26 +177,23 @@ DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>&
     }
     for (std::size_t o = 0; o < obstacle_pieces_.size(); ++o) {
       const auto& [lo, hi] = obstacle_boxes_[o];
-      if (skip(boxGap(piece.lo, piece.hi, lo, hi) - pad)) continue;
+      if (skip(lowerBound(boxGap(piece.lo, piece.hi, lo, hi), pad))) continue;
       consider(convexDistance(span(piece), obstacle_pieces_[o].vertices), pad, owner,
                obstacle_pieces_[o].owner);
       if (best.distance <= stop_at) return best;
     }
     if (best.distance <= stop_at) return best;
   }
-  for (const auto& [link_a, link_b] : robot().selfCollisionPairs()) {
-    for (int pa : pieces_of_link_[static_cast<std::size_t>(link_a)]) {
-      for (int pb : pieces_of_link_[static_cast<std::size_t>(link_b)]) {
+  self_pairs_->search(
+      scratch.tree, 2.0 * pad, [&] { return std::min(best.distance, ignore_above); },
+      [&](int pa, int pb) {
         const PosedPiece& a = scratch.pieces[static_cast<std::size_t>(pa)];
         const PosedPiece& b = scratch.pieces[static_cast<std::size_t>(pb)];
-        if (skip(boxGap(a.lo, a.hi, b.lo, b.hi) - 2.0 * pad)) continue;
         consider(convexDistance(span(a), span(b)), 2.0 * pad,
                  robot_pieces_[static_cast<std::size_t>(pa)].owner,
                  robot_pieces_[static_cast<std::size_t>(pb)].owner);
-        if (best.distance <= stop_at) return best;
-      }
-    }
-  }
+        return best.distance <= stop_at;
+      });
   return best;
 }
 

@@ -2,9 +2,11 @@
 /** \file
  * \brief Exact planar distances between link rectangles, polygons and the workspace bounds.
  */
+#include <optional>
 #include <vector>
 
 #include "convex_distance.h"
+#include "varplan/kit/broad_phase/self_pair_tree.h"
 #include "varplan/plugin/collision_backend.h"
 
 namespace varplan::planar_polygon {
@@ -15,7 +17,8 @@ namespace varplan::planar_polygon {
  * (Hertel-Mehlhorn); the distance to a body is the least over its pieces, which is
  * exact when separated. Overlap depth is exact for convex bodies; for a concave
  * obstacle it is the deepest penetration of any one convex piece, a lower bound on
- * the true depth. Pairs are culled with bounding boxes before any exact test.
+ * the true depth. Pairs are culled with bounding boxes before any exact test; the
+ * self-collision pairs through a tree of the links' boxes (SelfPairTree), nearest first.
  */
 class PlanarPolygonBackend final : public CollisionBackend {
  public:
@@ -50,6 +53,7 @@ class PlanarPolygonBackend final : public CollisionBackend {
   std::vector<Piece> obstacle_pieces_;
   std::vector<std::pair<Point, Point>> obstacle_boxes_;
   std::vector<std::vector<int>> pieces_of_link_;
+  std::optional<SelfPairTree<2>> self_pairs_;  ///< over robot_pieces_, the pairs selfCollisionPairs() asks
 };
 
 }  // namespace varplan::planar_polygon

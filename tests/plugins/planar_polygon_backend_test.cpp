@@ -59,6 +59,20 @@ TEST(PlanarPolygonBackend, PenetrationIsNegative) {
   EXPECT_TRUE(backend.inCollision(Eigen::VectorXd::Zero(1)));
 }
 
+TEST(PlanarPolygonBackend, PenetrationIsTheDeepestOfAnyPair) {
+  // The link (x in [0, 10], y in [-1, 1]) overlaps the first square by 0.5 and the second by 1.
+  // The first one's overlap is no reason to skip the second, whose box gap (0) is not a lower
+  // bound of a penetration: the least signed distance is the deeper overlap.
+  auto chain = makeChain({10});
+  World world;
+  world.obstacles.push_back(square(2, 0.5, 3, "shallow"));  // y in [0.5, 3.5]
+  world.obstacles.push_back(square(6, -1.5, 1.5, "deep"));  // y in [-1.5, 0]
+  PlanarPolygonBackend backend(*chain, world, {});
+  const DistanceResult d = backend.distance(Eigen::VectorXd::Zero(1));
+  EXPECT_NEAR(d.distance, -1.0, kExact);
+  EXPECT_EQ(d.body_b.index, 1);
+}
+
 TEST(PlanarPolygonBackend, Bounds) {
   auto chain = makeChain({10});
   World world;
