@@ -131,6 +131,22 @@ TEST_P(Conformance, PenetrationDepthOfOverlappingBoxes) {
   EXPECT_LT(r.gradient[0], 0.0);
 }
 
+TEST_P(Conformance, PenetrationIsTheDeepestOfAnyObstacle) {
+  // At q = 0.75 the probe spans x [0.65, 0.85], y and z [-0.1, 0.1]. Obstacle 0 overlaps it by
+  // 0.05 along x; obstacle 1 (y from 0.02) by 0.08 along y. Both boxes overlap the probe's, so
+  // neither box gap bounds the depth: the shallow one found first must not end the search.
+  auto robot =
+      registry().createRobotModel("urdf", probeSource(R"(<geometry><box size="0.2 0.2 0.2"/></geometry>)"));
+  World world;
+  world.obstacles.push_back(obstacle(Box{{0.4, 0.4, 0.4}}, {1, 0, 0}));
+  world.obstacles.push_back(obstacle(Box{{0.4, 0.4, 0.4}}, {0.75, 0.22, 0}));
+  auto backend = registry().createCollisionBackend(GetParam(), *robot, world, {});
+  const DistanceResult r = backend->distance(Eigen::VectorXd::Constant(1, 0.75));
+  ASSERT_TRUE(r.depth_known);
+  EXPECT_NEAR(r.distance, -0.08, 1e-4);
+  EXPECT_EQ(r.body_b.index, 1);
+}
+
 TEST_P(Conformance, PaddingIsSubtractedOnce) {
   auto robot =
       registry().createRobotModel("urdf", probeSource(R"(<geometry><sphere radius="0.1"/></geometry>)"));

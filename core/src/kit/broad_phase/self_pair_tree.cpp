@@ -30,7 +30,7 @@ SelfPairTree<Dim>::SelfPairTree(int parts, const std::vector<std::pair<int, int>
 template <int Dim>
 int SelfPairTree<Dim>::build(int first, int last) {
   Node node{first, last, -1, -1};
-  if (last - first > 1) {
+  if (last - first > kLeafParts) {
     const int middle = first + (last - first) / 2;
     node.left = build(first, middle);
     node.right = build(middle, last);
@@ -62,13 +62,20 @@ void SelfPairTree<Dim>::setBoxes(const std::vector<Vector>& part_lo, const std::
   if (part_lo.size() != static_cast<std::size_t>(parts_) || part_hi.size() != part_lo.size()) {
     throw std::invalid_argument("SelfPairTree::setBoxes: one box per part");
   }
+  boxes.part_lo = part_lo;
+  boxes.part_hi = part_hi;
   boxes.lo.resize(nodes_.size());
   boxes.hi.resize(nodes_.size());
   for (std::size_t k = 0; k < nodes_.size(); ++k) {  // children come before their parents
     const Node& node = nodes_[k];
     if (node.left < 0) {
-      boxes.lo[k] = part_lo[static_cast<std::size_t>(node.first)];
-      boxes.hi[k] = part_hi[static_cast<std::size_t>(node.first)];
+      const auto first = static_cast<std::size_t>(node.first);
+      boxes.lo[k] = part_lo[first];
+      boxes.hi[k] = part_hi[first];
+      for (auto p = first + 1; p < static_cast<std::size_t>(node.last); ++p) {
+        boxes.lo[k] = boxes.lo[k].cwiseMin(part_lo[p]);
+        boxes.hi[k] = boxes.hi[k].cwiseMax(part_hi[p]);
+      }
     } else {
       const auto l = static_cast<std::size_t>(node.left), r = static_cast<std::size_t>(node.right);
       boxes.lo[k] = boxes.lo[l].cwiseMin(boxes.lo[r]);
@@ -80,7 +87,7 @@ void SelfPairTree<Dim>::setBoxes(const std::vector<Vector>& part_lo, const std::
 template <int Dim>
 double SelfPairTree<Dim>::gap(const Boxes& boxes, int a, int b) const {
   const auto i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
-  return (boxes.lo[j] - boxes.hi[i]).cwiseMax(boxes.lo[i] - boxes.hi[j]).cwiseMax(0.0).norm();
+  return gap(boxes.lo[i], boxes.hi[i], boxes.lo[j], boxes.hi[j]);
 }
 
 template <int Dim>

@@ -1,9 +1,20 @@
 #include "varplan/kit/spatial/closest_pair_search.h"
 
 #include <algorithm>
+#include <limits>
 #include <tuple>
 
 namespace varplan {
+
+namespace {
+
+/** A lower bound of a pair's padded signed distance from its boxes' gap: none when the boxes
+ *  overlap, since the parts in them may then overlap by as much as the boxes allow. */
+double boxLowerBound(double box_gap, double padding) {
+  return box_gap > 0.0 ? box_gap - padding : -std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
 
 RobotPartIndex::RobotPartIndex(const RobotModel& robot, const std::function<int(const BodyRef&)>& pieces) {
   std::vector<std::vector<int>> parts_of_link(static_cast<std::size_t>(robot.linkCount()));
@@ -35,12 +46,13 @@ DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vect
   candidates.clear();
   for (std::size_t a = 0; a < robot_boxes.size(); ++a) {
     for (std::size_t o = 0; o < obstacle_boxes.size(); ++o) {
-      const double lower = gap(robot_boxes[a], obstacle_boxes[o]) - padding;
+      const double lower = boxLowerBound(gap(robot_boxes[a], obstacle_boxes[o]), padding);
       if (lower <= ignore_above) candidates.push_back({lower, {int(a), int(o), false}});
     }
   }
   for (const auto& [a, b] : self_pairs) {
-    const double lower = gap(robot_boxes[std::size_t(a)], robot_boxes[std::size_t(b)]) - 2.0 * padding;
+    const double lower =
+        boxLowerBound(gap(robot_boxes[std::size_t(a)], robot_boxes[std::size_t(b)]), 2.0 * padding);
     if (lower <= ignore_above) candidates.push_back({lower, {a, b, true}});
   }
   // A heap, not a sort: the search usually stops after a few pairs. The order is total (ties

@@ -8,9 +8,12 @@
  * near each other and a node's box (the union of a range of parts) stays small. A pair of
  * nodes is skipped as a whole when its box gap cannot beat the caller's bound or when it holds
  * no allowed pair (counted in O(1) from prefix sums over the allowed-pair matrix). A query of
- * a chain whose far links are far apart then visits O(N log N) node pairs, not N^2 / 2.
+ * a chain whose far links are far apart then visits O(N log N) node pairs, not N^2 / 2. Leaves
+ * hold up to kLeafParts parts, whose pairs are tested box by box: a robot of a few parts costs
+ * what the plain pair loop costs.
  */
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -25,7 +28,8 @@ class SelfPairTree {
 
   /** \brief The node boxes at one configuration: working memory the caller keeps. */
   struct Boxes {
-    std::vector<Vector> lo, hi;
+    std::vector<Vector> part_lo, part_hi;
+    std::vector<Vector> lo, hi;              ///< per node
     std::vector<std::pair<int, int>> stack;  ///< node pairs still to visit
   };
 
@@ -55,10 +59,18 @@ class SelfPairTree {
   /** Allowed pairs (a, b), a < b, with a in [a0, a1) and b in [b0, b1). */
   std::int64_t countIn(int a0, int a1, int b0, int b1) const;
   bool holdsPairs(int a, int b) const;
+  static constexpr int kLeafParts = 4;
   static bool skips(double box_gap, double gap_offset, double bound) {
     return box_gap > 0.0 && box_gap - gap_offset >= bound;
   }
+  static double gap(const Vector& alo, const Vector& ahi, const Vector& blo, const Vector& bhi) {
+    return (blo - ahi).cwiseMax(alo - bhi).cwiseMax(0.0).norm();
+  }
   double gap(const Boxes& boxes, int a, int b) const;
+  /** The allowed part pairs of two leaves (or of one leaf); true when pair() said stop. */
+  template <class Bound, class Pair>
+  bool leafPairs(const Boxes& boxes, const Node& na, const Node& nb, double gap_offset, Bound& bound,
+                 Pair& pair) const;
   /** Pushes the node pairs that split (a, b), the nearer last so it is visited first. */
   void split(Boxes& boxes, int a, int b) const;
 
@@ -81,11 +93,28 @@ void SelfPairTree<Dim>::search(Boxes& boxes, double gap_offset, Bound bound, Pai
     const Node& na = nodes_[static_cast<std::size_t>(a)];
     const Node& nb = nodes_[static_cast<std::size_t>(b)];
     if (na.left < 0 && nb.left < 0) {
-      if (pair(na.first, nb.first)) return;
+      if (leafPairs(boxes, na, nb, gap_offset, bound, pair)) return;
       continue;
     }
     split(boxes, a, b);
   }
+}
+
+template <int Dim>
+template <class Bound, class Pair>
+bool SelfPairTree<Dim>::leafPairs(const Boxes& boxes, const Node& na, const Node& nb, double gap_offset,
+                                  Bound& bound, Pair& pair) const {
+  for (int i = na.first; i < na.last; ++i) {
+    for (int j = std::max(nb.first, i + 1); j < nb.last; ++j) {
+      if (countIn(i, i + 1, j, j + 1) == 0) continue;
+      const auto u = static_cast<std::size_t>(i), v = static_cast<std::size_t>(j);
+      if (skips(gap(boxes.part_lo[u], boxes.part_hi[u], boxes.part_lo[v], boxes.part_hi[v]), gap_offset,
+                bound()))
+        continue;
+      if (pair(i, j)) return true;
+    }
+  }
+  return false;
 }
 
 extern template class SelfPairTree<2>;

@@ -50,7 +50,8 @@ struct PairQueue {
  *
  * `exact(pair, best)` returns the padded signed distance of one pair with its witnesses, or any
  * distance >= best (the least found so far) when the pair cannot beat it.
- * Pairs are visited in increasing order of their box gap (less the padding); the search
+ * Pairs are visited in increasing order of their box gap (less the padding; pairs whose boxes
+ * overlap first, since they may overlap by any depth, so a penetration is the deepest); the search
  * stops when the next gap is no smaller than the best distance, or when the best is at
  * or below stop_at; pairs whose gap exceeds ignore_above are never visited. The result
  * has distance +inf when no pair was visited.
