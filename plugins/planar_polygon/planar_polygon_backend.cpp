@@ -55,8 +55,7 @@ double lowerBound(double box_gap, double padding) {
 struct PlanarPolygonBackend::Scratch {
   std::vector<Point> vertices;
   std::vector<PosedPiece> pieces;
-  std::vector<Point> lo, hi;  ///< the pieces' boxes, for the self-pair tree
-  SelfPairTree<2>::Boxes tree;
+  SelfPairTree<2>::Boxes tree;  ///< the pieces' boxes and the self-pair tree's
 };
 
 namespace {
@@ -123,13 +122,14 @@ void PlanarPolygonBackend::pose(const std::vector<Eigen::Isometry3d>& link_poses
     boxOf(std::span<const Point>(scratch.vertices).subspan(first, posed.count), posed.lo, posed.hi);
     scratch.pieces.push_back(posed);
   }
-  scratch.lo.resize(scratch.pieces.size());
-  scratch.hi.resize(scratch.pieces.size());
+  if (self_pairs_->pairCount() == 0) return;  // no self pair to search
+  scratch.tree.part_lo.resize(scratch.pieces.size());
+  scratch.tree.part_hi.resize(scratch.pieces.size());
   for (std::size_t k = 0; k < scratch.pieces.size(); ++k) {
-    scratch.lo[k] = scratch.pieces[k].lo;
-    scratch.hi[k] = scratch.pieces[k].hi;
+    scratch.tree.part_lo[k] = scratch.pieces[k].lo;
+    scratch.tree.part_hi[k] = scratch.pieces[k].hi;
   }
-  self_pairs_->setBoxes(scratch.lo, scratch.hi, scratch.tree);
+  self_pairs_->setBoxes(scratch.tree);
 }
 
 /** Keeps the pair if it is closer than the best so far. */
@@ -184,6 +184,7 @@ DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>&
     }
     if (best.distance <= stop_at) return best;
   }
+  if (self_pairs_->pairCount() == 0) return best;
   self_pairs_->search(
       scratch.tree, 2.0 * pad, [&] { return std::min(best.distance, ignore_above); },
       [&](int pa, int pb) {

@@ -115,6 +115,65 @@ TEST_P(BvpSolverConformance, StopsWhenCancelledAndAtTheIterationLimit) {
   EXPECT_EQ(one.iterations, 1);
 }
 
+/** Two coupled nonlinear joints: q'' = -A q - q^3 (elementwise), q(0) = 0, q(1) = (1, -0.5),
+ *  A = [2 1; 1 2]: each joint's block of the Jacobian misses the coupling A12, so the
+ *  Krylov solver's preconditioner is not its inverse. */
+class CoupledBvp final : public BoundaryValueProblem {
+ public:
+  explicit CoupledBvp(int points) : mesh_(uniformParameters(static_cast<std::size_t>(points))) {}
+  int stateSize() const override { return 4; }
+  const Eigen::VectorXd& mesh() const override { return mesh_; }
+  Eigen::VectorXd rhs(const Eigen::VectorXd& z) const override {
+    const Eigen::Vector2d q = z.head<2>();
+    Eigen::VectorXd out(4);
+    out << z.tail<2>(), -(a_ * q) - q.cwiseProduct(q).cwiseProduct(q);
+    return out;
+  }
+  Eigen::MatrixXd rhsJacobian(const Eigen::VectorXd& z) const override {
+    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(4, 4);
+    g.topRightCorner<2, 2>().setIdentity();
+    g.bottomLeftCorner<2, 2>() = -a_;
+    g(2, 0) -= 3 * z[0] * z[0];
+    g(3, 1) -= 3 * z[1] * z[1];
+    return g;
+  }
+  std::vector<int> fixedAtStart() const override { return {0, 1}; }
+  std::vector<int> fixedAtEnd() const override { return {0, 1}; }
+  Eigen::MatrixXd initial() const {
+    Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(4, mesh_.size());
+    Z.row(0) = mesh_.transpose();
+    Z.row(1) = -0.5 * mesh_.transpose();
+    return Z;
+  }
+
+ private:
+  Eigen::VectorXd mesh_;
+  Eigen::Matrix2d a_ = (Eigen::Matrix2d() << 2, 1, 1, 2).finished();
+};
+
+TEST(KinsolLinearSolvers, KrylovAndDenseReachTheBandSolution) {
+  const PluginRegistry& registry = installedPlugins();
+  const CoupledBvp problem(61);
+  auto solve = [&](const std::string& linear) {
+    auto solver = registry.createBvpSolver("kinsol");
+    ParameterSet parameters(registry.info(PluginKind::BvpSolver, "kinsol", "test").parameters);
+    parameters.set("linear_solver", linear, "test");
+    BvpOptions options;
+    options.max_iterations = 50;
+    options.tolerance = 1e-8;
+    return solver->solve(problem, problem.initial(), options, parameters);
+  };
+  const BvpResult band = solve("band");
+  ASSERT_EQ(band.stopped_by, BvpStop::Converged) << band.message;
+  ASSERT_GT(band.iterations, 1);  // nonlinear: more than one Newton step
+  for (const std::string linear : {"dense", "krylov"}) {
+    SCOPED_TRACE(linear);
+    const BvpResult other = solve(linear);
+    EXPECT_EQ(other.stopped_by, BvpStop::Converged) << other.message;
+    EXPECT_LT((other.Z - band.Z).cwiseAbs().maxCoeff(), 1e-8);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Installed, BvpSolverConformance,
                          ::testing::ValuesIn(pluginsOfKind(PluginKind::BvpSolver)), paramName);
 

@@ -59,11 +59,18 @@ bool SelfPairTree<Dim>::holdsPairs(int a, int b) const {
 template <int Dim>
 void SelfPairTree<Dim>::setBoxes(const std::vector<Vector>& part_lo, const std::vector<Vector>& part_hi,
                                  Boxes& boxes) const {
+  boxes.part_lo = part_lo;
+  boxes.part_hi = part_hi;
+  setBoxes(boxes);
+}
+
+template <int Dim>
+void SelfPairTree<Dim>::setBoxes(Boxes& boxes) const {
+  const std::vector<Vector>& part_lo = boxes.part_lo;
+  const std::vector<Vector>& part_hi = boxes.part_hi;
   if (part_lo.size() != static_cast<std::size_t>(parts_) || part_hi.size() != part_lo.size()) {
     throw std::invalid_argument("SelfPairTree::setBoxes: one box per part");
   }
-  boxes.part_lo = part_lo;
-  boxes.part_hi = part_hi;
   boxes.lo.resize(nodes_.size());
   boxes.hi.resize(nodes_.size());
   for (std::size_t k = 0; k < nodes_.size(); ++k) {  // children come before their parents

@@ -42,6 +42,8 @@ class SelfPairTree {
 
   /** \brief Sets every node's box from the parts' boxes (size parts()). */
   void setBoxes(const std::vector<Vector>& part_lo, const std::vector<Vector>& part_hi, Boxes& boxes) const;
+  /** \brief The same from the parts' boxes the caller wrote into boxes.part_lo and part_hi. */
+  void setBoxes(Boxes& boxes) const;
 
   /** \brief Calls pair(a, b) (a < b) for each allowed pair whose boxes overlap or whose box gap
    *  less `gap_offset` is below `bound()`, nearest nodes first, until pair() returns true.
@@ -59,7 +61,7 @@ class SelfPairTree {
   /** Allowed pairs (a, b), a < b, with a in [a0, a1) and b in [b0, b1). */
   std::int64_t countIn(int a0, int a1, int b0, int b1) const;
   bool holdsPairs(int a, int b) const;
-  static constexpr int kLeafParts = 4;
+  static constexpr int kLeafParts = 8;
   static bool skips(double box_gap, double gap_offset, double bound) {
     return box_gap > 0.0 && box_gap - gap_offset >= bound;
   }
