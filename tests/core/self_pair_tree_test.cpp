@@ -1,6 +1,7 @@
 // The self-pair broad phase against brute force: with no bound it visits every allowed pair
 // exactly once and nothing else; searching for the least box gap with a falling bound it finds
-// the brute-force least; and it visits far fewer pairs than there are on a chain.
+// the brute-force least; and it visits far fewer pairs than there are on a chain. Sizes up to
+// kDirectParts take the plain loop, larger ones the tree: the cases cover both.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -38,7 +39,7 @@ struct RandomScene {
 };
 
 TEST(SelfPairTree, UnboundedSearchVisitsEveryAllowedPairOnce) {
-  for (int parts : {0, 1, 2, 3, 7, 16, 33}) {
+  for (int parts : {0, 1, 2, 3, 7, 16, 33, 57, 100}) {
     const RandomScene scene(parts, 7u + static_cast<unsigned>(parts));
     const Tree tree(parts, scene.allowed);
     Tree::Boxes boxes;
@@ -60,8 +61,9 @@ TEST(SelfPairTree, UnboundedSearchVisitsEveryAllowedPairOnce) {
 
 TEST(SelfPairTree, FindsTheLeastGapOfTheAllowedPairs) {
   for (unsigned seed = 1; seed <= 50; ++seed) {
-    const RandomScene scene(24, seed);
-    const Tree tree(24, scene.allowed);
+    const int parts = seed % 2 == 0 ? 24 : 80;  // the plain loop and the tree
+    const RandomScene scene(parts, seed);
+    const Tree tree(parts, scene.allowed);
     Tree::Boxes boxes;
     tree.setBoxes(scene.lo, scene.hi, boxes);
     double brute = std::numeric_limits<double>::infinity();
@@ -81,33 +83,44 @@ TEST(SelfPairTree, FindsTheLeastGapOfTheAllowedPairs) {
 }
 
 TEST(SelfPairTree, VisitsOverlappingBoxesWhateverTheBound) {
-  // Parts 0 and 2 overlap, 1 and 3 do not: with a bound below every gap (a penetration found
-  // already, say) only the overlapping pair can be deeper.
-  const std::vector<Vector> lo{{0, 0}, {10, 0}, {0.5, 0.5}, {20, 0}};
-  const std::vector<Vector> hi{{1, 1}, {11, 1}, {2, 2}, {21, 1}};
-  const Tree tree(4, {{0, 2}, {1, 3}, {0, 3}});
-  Tree::Boxes boxes;
-  tree.setBoxes(lo, hi, boxes);
-  std::vector<std::pair<int, int>> visited;
-  tree.search(
-      boxes, 0.0, [] { return -1.0; },
-      [&](int a, int b) {
-        visited.emplace_back(a, b);
-        return false;
-      });
-  EXPECT_EQ(visited, (std::vector<std::pair<int, int>>{{0, 2}}));
+  // Parts 0 and 2 overlap, the others lie apart along x: with a bound below every gap (a
+  // penetration found already, say) only the overlapping pair can be deeper.
+  for (int parts : {4, 40}) {
+    std::vector<Vector> lo, hi;
+    std::vector<std::pair<int, int>> allowed;
+    for (int k = 0; k < parts; ++k) {
+      lo.emplace_back(10.0 * k, 0.0);
+      hi.emplace_back(10.0 * k + 1.0, 1.0);
+      for (int j = k + 1; j < parts; ++j) allowed.emplace_back(k, j);
+    }
+    lo[2] = Vector(0.5, 0.5);
+    hi[2] = Vector(2.0, 2.0);
+    const Tree tree(parts, allowed);
+    Tree::Boxes boxes;
+    tree.setBoxes(lo, hi, boxes);
+    std::vector<std::pair<int, int>> visited;
+    tree.search(
+        boxes, 0.0, [] { return -1.0; },
+        [&](int a, int b) {
+          visited.emplace_back(a, b);
+          return false;
+        });
+    EXPECT_EQ(visited, (std::vector<std::pair<int, int>>{{0, 2}})) << parts << " parts";
+  }
 }
 
 TEST(SelfPairTree, StopsWhenAPairSaysSo) {
-  const RandomScene scene(16, 3);
-  const Tree tree(16, scene.allowed);
-  Tree::Boxes boxes;
-  tree.setBoxes(scene.lo, scene.hi, boxes);
-  int calls = 0;
-  tree.search(
-      boxes, 0.0, [] { return std::numeric_limits<double>::infinity(); },
-      [&](int, int) { return ++calls == 3; });
-  EXPECT_EQ(calls, 3);
+  for (int parts : {16, 48}) {
+    const RandomScene scene(parts, 3);
+    const Tree tree(parts, scene.allowed);
+    Tree::Boxes boxes;
+    tree.setBoxes(scene.lo, scene.hi, boxes);
+    int calls = 0;
+    tree.search(
+        boxes, 0.0, [] { return std::numeric_limits<double>::infinity(); },
+        [&](int, int) { return ++calls == 3; });
+    EXPECT_EQ(calls, 3) << parts << " parts";
+  }
 }
 
 TEST(SelfPairTree, AStraightChainVisitsFewPairs) {

@@ -24,6 +24,15 @@ SelfPairTree<Dim>::SelfPairTree(int parts, const std::vector<std::pair<int, int>
                               prefix_[(i - 1) * side + j - 1];
     }
   }
+  if (direct()) {
+    for (int a = 0; a < parts; ++a) {
+      for (int b = a + 1; b < parts; ++b) {
+        if (matrix[static_cast<std::size_t>(a) * static_cast<std::size_t>(parts) +
+                   static_cast<std::size_t>(b)])
+          pairs_.emplace_back(a, b);
+      }
+    }
+  }
   if (parts > 0) root_ = build(0, parts);
 }
 
@@ -71,6 +80,7 @@ void SelfPairTree<Dim>::setBoxes(Boxes& boxes) const {
   if (part_lo.size() != static_cast<std::size_t>(parts_) || part_hi.size() != part_lo.size()) {
     throw std::invalid_argument("SelfPairTree::setBoxes: one box per part");
   }
+  if (direct()) return;  // the plain loop reads the parts' boxes only
   boxes.lo.resize(nodes_.size());
   boxes.hi.resize(nodes_.size());
   for (std::size_t k = 0; k < nodes_.size(); ++k) {  // children come before their parents

@@ -9,8 +9,9 @@
  * nodes is skipped as a whole when its box gap cannot beat the caller's bound or when it holds
  * no allowed pair (counted in O(1) from prefix sums over the allowed-pair matrix). A query of
  * a chain whose far links are far apart then visits O(N log N) node pairs, not N^2 / 2. Leaves
- * hold up to kLeafParts parts, whose pairs are tested box by box: a robot of a few parts costs
- * what the plain pair loop costs.
+ * hold up to kLeafParts parts, whose pairs are tested box by box. A robot of at most
+ * kDirectParts parts is searched by the plain loop over its allowed pairs, which is as fast
+ * as the tree there (measured: docs/benchmarks.md) and cheaper below.
  */
 #include <Eigen/Core>
 #include <algorithm>
@@ -62,6 +63,11 @@ class SelfPairTree {
   std::int64_t countIn(int a0, int a1, int b0, int b1) const;
   bool holdsPairs(int a, int b) const;
   static constexpr int kLeafParts = 8;
+  static constexpr int kDirectParts = 32;
+  bool direct() const { return parts_ <= kDirectParts; }
+  /** The plain loop: every allowed pair, box culled, in index order. */
+  template <class Bound, class Pair>
+  void searchDirect(const Boxes& boxes, double gap_offset, Bound& bound, Pair& pair) const;
   static bool skips(double box_gap, double gap_offset, double bound) {
     return box_gap > 0.0 && box_gap - gap_offset >= bound;
   }
@@ -78,13 +84,18 @@ class SelfPairTree {
 
   int parts_;
   int root_ = -1;
-  std::vector<Node> nodes_;            ///< children before parents
-  std::vector<std::uint32_t> prefix_;  ///< (parts + 1)^2 sums of the upper-triangle pair matrix
+  std::vector<Node> nodes_;                 ///< children before parents
+  std::vector<std::uint32_t> prefix_;       ///< (parts + 1)^2 sums of the upper-triangle pair matrix
+  std::vector<std::pair<int, int>> pairs_;  ///< the allowed pairs, a < b, sorted; direct() only
 };
 
 template <int Dim>
 template <class Bound, class Pair>
 void SelfPairTree<Dim>::search(Boxes& boxes, double gap_offset, Bound bound, Pair pair) const {
+  if (direct()) {
+    searchDirect(boxes, gap_offset, bound, pair);
+    return;
+  }
   boxes.stack.clear();
   if (root_ >= 0) boxes.stack.emplace_back(root_, root_);
   while (!boxes.stack.empty()) {
@@ -99,6 +110,18 @@ void SelfPairTree<Dim>::search(Boxes& boxes, double gap_offset, Bound bound, Pai
       continue;
     }
     split(boxes, a, b);
+  }
+}
+
+template <int Dim>
+template <class Bound, class Pair>
+void SelfPairTree<Dim>::searchDirect(const Boxes& boxes, double gap_offset, Bound& bound, Pair& pair) const {
+  for (const auto& [i, j] : pairs_) {
+    const auto u = static_cast<std::size_t>(i), v = static_cast<std::size_t>(j);
+    if (skips(gap(boxes.part_lo[u], boxes.part_hi[u], boxes.part_lo[v], boxes.part_hi[v]), gap_offset,
+              bound()))
+      continue;
+    if (pair(i, j)) return;
   }
 }
 
