@@ -16,7 +16,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-
 #include <memory>
 
 #include "joint_block_preconditioner.h"
@@ -146,12 +145,16 @@ class KinsolSession {
     std::memcpy(N_VGetArrayPointer(f), r.data(), sizeof(double) * static_cast<std::size_t>(r.size()));
     return r.allFinite() ? 0 : 1;
   }
-  /** dE/dx at u: the relaxation loop's own where it has assembled it, else assembled here. */
+  /** dE/dx at u: the relaxation loop's own where it has assembled it, else assembled here once
+   *  per u (GMRES asks J v many times at one u). */
   const Eigen::SparseMatrix<double>& jacobianAt(N_Vector u) {
     const RelaxationState& state = *state_;
     const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(u), state.x.size());
     if (x == state.x) return state.jacobian;
-    fresh_ = fdeJacobian(state.problem, state.layout, state.layout.unpack(x, state.fixed));
+    if (fresh_at_.size() != x.size() || fresh_at_ != x) {
+      fresh_ = fdeJacobian(state.problem, state.layout, state.layout.unpack(x, state.fixed));
+      fresh_at_ = x;
+    }
     return fresh_;
   }
   static int jacobianTimes(N_Vector v, N_Vector jv, N_Vector u, sunbooleantype*, void* self) {
@@ -192,7 +195,8 @@ class KinsolSession {
   SUNLinearSolver solver_ = nullptr;
   Linear linear_;
   std::unique_ptr<JointBlockPreconditioner> preconditioner_;  ///< Krylov only
-  Eigen::SparseMatrix<double> fresh_;                         ///< dE/dx away from the loop's iterate
+  Eigen::SparseMatrix<double> fresh_;  ///< dE/dx away from the loop's iterate, at fresh_at_
+  Eigen::VectorXd fresh_at_;
   const RelaxationState* state_ = nullptr;
   std::string message_;
 };
