@@ -47,7 +47,8 @@ class SelfPairTree {
   void setBoxes(Boxes& boxes) const;
 
   /** \brief Calls pair(a, b) (a < b) for each allowed pair whose boxes overlap or whose box gap
-   *  less `gap_offset` is below `bound()`, nearest nodes first, until pair() returns true.
+   *  less `gap_offset` is below `bound()` (the tree's nearest nodes first; a robot of at most
+   *  kDirectParts parts in index order), until pair() returns true.
    *  `bound()` is asked again at every node pair, so it may fall as pairs are found; pairs of
    *  overlapping boxes are visited whatever it is (bodies in them may overlap by any depth). */
   template <class Bound, class Pair>
