@@ -55,7 +55,7 @@ double lowerBound(double box_gap, double padding) {
 struct PlanarPolygonBackend::Scratch {
   std::vector<Point> vertices;
   std::vector<PosedPiece> pieces;
-  SelfPairTree<2>::Boxes tree;  ///< the pieces' boxes and the self-pair tree's
+  SelfPairTree<2>::Boxes tree;  ///< the pieces' boxes (part_lo, part_hi) and the self-pair tree's
 };
 
 namespace {
@@ -111,6 +111,8 @@ PlanarPolygonBackend::PlanarPolygonBackend(const RobotModel& robot, const World&
 void PlanarPolygonBackend::pose(const std::vector<Eigen::Isometry3d>& link_poses, Scratch& scratch) const {
   scratch.vertices.clear();
   scratch.pieces.clear();
+  scratch.tree.part_lo.resize(robot_pieces_.size());
+  scratch.tree.part_hi.resize(robot_pieces_.size());
   for (std::size_t k = 0; k < robot_pieces_.size(); ++k) {
     const Piece& piece = robot_pieces_[k];
     const Eigen::Isometry3d& frame = link_poses[static_cast<std::size_t>(piece.owner.index)];
@@ -118,18 +120,11 @@ void PlanarPolygonBackend::pose(const std::vector<Eigen::Isometry3d>& link_poses
     const Point t = frame.translation().head<2>();
     const std::size_t first = scratch.vertices.size();
     for (const Point& v : piece.vertices) scratch.vertices.push_back(r * v + t);
-    PosedPiece posed{first, piece.vertices.size(), {}, {}, static_cast<int>(k)};
-    boxOf(std::span<const Point>(scratch.vertices).subspan(first, posed.count), posed.lo, posed.hi);
-    scratch.pieces.push_back(posed);
+    scratch.pieces.push_back({first, piece.vertices.size(), static_cast<int>(k)});
+    boxOf(std::span<const Point>(scratch.vertices).subspan(first, piece.vertices.size()),
+          scratch.tree.part_lo[k], scratch.tree.part_hi[k]);
   }
-  if (self_pairs_->pairCount() == 0) return;  // no self pair to search
-  scratch.tree.part_lo.resize(scratch.pieces.size());
-  scratch.tree.part_hi.resize(scratch.pieces.size());
-  for (std::size_t k = 0; k < scratch.pieces.size(); ++k) {
-    scratch.tree.part_lo[k] = scratch.pieces[k].lo;
-    scratch.tree.part_hi[k] = scratch.pieces[k].hi;
-  }
-  self_pairs_->setBoxes(scratch.tree);
+  if (self_pairs_->pairCount() > 0) self_pairs_->setBoxes(scratch.tree);
 }
 
 /** Keeps the pair if it is closer than the best so far. */
@@ -164,12 +159,15 @@ DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>&
   };
   const std::optional<PlanarBounds>& bounds = world().bounds;
 
-  for (const PosedPiece& piece : scratch.pieces) {
+  for (std::size_t k = 0; k < scratch.pieces.size(); ++k) {
+    const PosedPiece& piece = scratch.pieces[k];
+    const Point& piece_lo = scratch.tree.part_lo[k];
+    const Point& piece_hi = scratch.tree.part_hi[k];
     const BodyRef& owner = robot_pieces_[static_cast<std::size_t>(piece.robot_piece)].owner;
     if (bounds) {
       // Lower bound from the box: the nearest wall is no closer to the piece than to its box.
-      const double box_gap = std::min({piece.lo.x() - bounds->min.x(), bounds->max.x() - piece.hi.x(),
-                                       piece.lo.y() - bounds->min.y(), bounds->max.y() - piece.hi.y()});
+      const double box_gap = std::min({piece_lo.x() - bounds->min.x(), bounds->max.x() - piece_hi.x(),
+                                       piece_lo.y() - bounds->min.y(), bounds->max.y() - piece_hi.y()});
       if (!skip(box_gap - pad)) {
         consider(distanceToBoundsExterior(span(piece), bounds->min, bounds->max), pad, owner,
                  {BodyRef::Kind::Bounds, -1, 0});
@@ -177,7 +175,7 @@ DistanceResult PlanarPolygonBackend::query(const std::vector<Eigen::Isometry3d>&
     }
     for (std::size_t o = 0; o < obstacle_pieces_.size(); ++o) {
       const auto& [lo, hi] = obstacle_boxes_[o];
-      if (skip(lowerBound(boxGap(piece.lo, piece.hi, lo, hi), pad))) continue;
+      if (skip(lowerBound(boxGap(piece_lo, piece_hi, lo, hi), pad))) continue;
       consider(convexDistance(span(piece), obstacle_pieces_[o].vertices), pad, owner,
                obstacle_pieces_[o].owner);
       if (best.distance <= stop_at) return best;

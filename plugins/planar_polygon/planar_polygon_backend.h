@@ -38,8 +38,7 @@ class PlanarPolygonBackend final : public CollisionBackend {
   struct PosedPiece {
     std::size_t first;  ///< into the flat vertex buffer
     std::size_t count;
-    Point lo, hi;  ///< bounding box
-    int robot_piece;
+    int robot_piece;  ///< also its bounding box's index in Scratch::tree
   };
   struct Scratch;
 

@@ -76,6 +76,12 @@ class SelfPairTree {
     return (blo - ahi).cwiseMax(alo - bhi).cwiseMax(0.0).norm();
   }
   double gap(const Boxes& boxes, int a, int b) const;
+  /** Whether parts i and j, by their own boxes, cannot beat the bound. */
+  static bool partsSkip(const Boxes& boxes, int i, int j, double gap_offset, double bound) {
+    const auto u = static_cast<std::size_t>(i), v = static_cast<std::size_t>(j);
+    return skips(gap(boxes.part_lo[u], boxes.part_hi[u], boxes.part_lo[v], boxes.part_hi[v]), gap_offset,
+                 bound);
+  }
   /** The allowed part pairs of two leaves (or of one leaf); true when pair() said stop. */
   template <class Bound, class Pair>
   bool leafPairs(const Boxes& boxes, const Node& na, const Node& nb, double gap_offset, Bound& bound,
@@ -118,10 +124,7 @@ template <int Dim>
 template <class Bound, class Pair>
 void SelfPairTree<Dim>::searchDirect(const Boxes& boxes, double gap_offset, Bound& bound, Pair& pair) const {
   for (const auto& [i, j] : pairs_) {
-    const auto u = static_cast<std::size_t>(i), v = static_cast<std::size_t>(j);
-    if (skips(gap(boxes.part_lo[u], boxes.part_hi[u], boxes.part_lo[v], boxes.part_hi[v]), gap_offset,
-              bound()))
-      continue;
+    if (partsSkip(boxes, i, j, gap_offset, bound())) continue;
     if (pair(i, j)) return;
   }
 }
@@ -132,11 +135,7 @@ bool SelfPairTree<Dim>::leafPairs(const Boxes& boxes, const Node& na, const Node
                                   Bound& bound, Pair& pair) const {
   for (int i = na.first; i < na.last; ++i) {
     for (int j = std::max(nb.first, i + 1); j < nb.last; ++j) {
-      if (countIn(i, i + 1, j, j + 1) == 0) continue;
-      const auto u = static_cast<std::size_t>(i), v = static_cast<std::size_t>(j);
-      if (skips(gap(boxes.part_lo[u], boxes.part_hi[u], boxes.part_lo[v], boxes.part_hi[v]), gap_offset,
-                bound()))
-        continue;
+      if (countIn(i, i + 1, j, j + 1) == 0 || partsSkip(boxes, i, j, gap_offset, bound())) continue;
       if (pair(i, j)) return true;
     }
   }
