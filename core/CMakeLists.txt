@@ -9,6 +9,7 @@ add_library(varplan_core SHARED
   src/kit/solver/relaxation.cpp
   src/kit/spatial/bounding_box.cpp
   src/kit/spatial/closest_pair_search.cpp
+  src/kit/spatial/penetration_depth.cpp
   src/kit/spatial/part_backend.cpp
   src/kit/spatial/planar_extrusion.cpp
   src/kit/trajectory/blended_path.cpp

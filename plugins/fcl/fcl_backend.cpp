@@ -18,6 +18,7 @@
 #include "convex_hull.h"
 #include "fcl_kept_hull.h"
 #include "mesh_loader.h"
+#include "varplan/kit/spatial/penetration_depth.h"
 
 namespace varplan::fcl_backend {
 namespace {
@@ -124,20 +125,42 @@ Aabb FclBackend::addGeometry(const SolidShape& shape) {
 
 namespace {
 
-PairDistance signedDistance(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_a,
-                            const fcl::CollisionGeometryd* b, const Eigen::Isometry3d& pose_b) {
-  fcl::DistanceRequestd request;
-  request.enable_nearest_points = true;
-  request.enable_signed_distance = true;
-  request.gjk_solver_type = fcl::GST_LIBCCD;
-  fcl::DistanceResultd result;
-  fcl::distance(a, pose_a, b, pose_b, request, result);
+/** An FCL convex shape posed in the world as core's GJK/EPA takes it: spheres and capsules
+ *  as their centre point and axis segment with the radius. */
+ConvexSolid convexSolid(const fcl::CollisionGeometryd* geometry, const Eigen::Isometry3d& pose) {
+  if (const auto* sphere = dynamic_cast<const fcl::Sphered*>(geometry)) {
+    const Eigen::Vector3d centre = pose.translation();
+    return {[centre](const Eigen::Vector3d&) { return centre; }, sphere->radius};
+  }
+  if (const auto* capsule = dynamic_cast<const fcl::Capsuled*>(geometry)) {
+    const Eigen::Vector3d axis = pose.linear().col(2) * (capsule->lz / 2.0), centre = pose.translation();
+    return {[axis, centre](const Eigen::Vector3d& d) {
+              return Eigen::Vector3d(centre + (d.dot(axis) >= 0.0 ? axis : -axis));
+            },
+            capsule->radius};
+  }
+  const auto* shape = static_cast<const fcl::ShapeBased*>(geometry);
+  return {[shape, pose](const Eigen::Vector3d& d) {
+            return Eigen::Vector3d(
+                pose * fcl::detail::getSupport(shape, Eigen::Vector3d(pose.linear().transpose() * d)));
+          },
+          0.0};
+}
+
+/** The depth of two overlapping convex FCL shapes. Core's EPA, not FCL's libccd one: that
+ *  one iterates hash sets of pointers, so its last digits followed the heap's addresses
+ *  (the same query gave -0.0706462159 and -0.0706462362) and FCL's own EPA fails on spheres. */
+std::optional<PairDistance> convexPenetration(const fcl::CollisionGeometryd* a,
+                                              const Eigen::Isometry3d& pose_a,
+                                              const fcl::CollisionGeometryd* b,
+                                              const Eigen::Isometry3d& pose_b) {
+  const std::optional<Penetration> found = penetration(convexSolid(a, pose_a), convexSolid(b, pose_b));
+  if (!found) return std::nullopt;
   PairDistance out;
-  out.distance = std::min(result.min_distance, 0.0);
-  out.point_a = result.nearest_points[0];
-  out.point_b = result.nearest_points[1];
-  const Eigen::Vector3d out_of_overlap = out.point_b - out.point_a;
-  if (out_of_overlap.norm() > 0.0) out.normal = out_of_overlap.normalized();
+  out.distance = -found->depth;
+  out.point_a = found->point_a;
+  out.point_b = found->point_b;
+  out.normal = found->normal;
   return out;
 }
 
@@ -209,12 +232,7 @@ PairDistance geometryDistance(const fcl::CollisionGeometryd* a, const Eigen::Iso
                               bool triangles) {
   if (std::optional<PairDistance> apart = separation(a, pose_a, b, pose_b, triangles)) return *apart;
   if (!triangles) {
-    // Overlap of convex solids: libccd's signed distance knows the depth, except where its
-    // EPA meets a degenerate face and throws (found by tests/plugins/distance_property_test).
-    try {
-      return signedDistance(a, pose_a, b, pose_b);
-    } catch (const std::exception&) {
-    }
+    if (std::optional<PairDistance> overlap = convexPenetration(a, pose_a, b, pose_b)) return *overlap;
   }
   return contactWithoutDepth(a, pose_a, b, pose_b);
 }

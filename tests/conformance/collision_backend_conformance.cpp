@@ -56,7 +56,9 @@ TEST_P(CollisionBackendConformance, DistanceAndBooleanCheckAgree) {
         EXPECT_TRUE(collides) << s.problem.file;
       }
       (d.distance > 0.0 ? free : colliding) += 1;
-      EXPECT_EQ(s.scene.backend->distance(q).distance, d.distance) << "not deterministic";
+      const DistanceResult again = s.scene.backend->distance(q);
+      EXPECT_EQ(again.distance, d.distance)
+          << s.problem.file << " sample " << sample << ": not deterministic";
     }
     EXPECT_GT(free, 0) << s.problem.file;
     EXPECT_GT(colliding, 0) << s.problem.file << ": the samples should hit obstacles too";

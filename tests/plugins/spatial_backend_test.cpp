@@ -147,6 +147,38 @@ TEST_P(Conformance, PenetrationIsTheDeepestOfAnyObstacle) {
   EXPECT_EQ(r.body_b.index, 1);
 }
 
+TEST_P(Conformance, PenetrationOfRoundSolidsIsExactAndTheSameBitsEveryTime) {
+  // FCL's libccd EPA iterated hash sets of pointers: the same query's depth moved in its
+  // eighth digit with the heap's addresses. Vectors of other sizes live between the queries.
+  const std::vector<std::string> probes{R"(<geometry><sphere radius="0.1"/></geometry>)",
+                                        R"(<geometry><cylinder radius="0.1" length="0.3"/></geometry>)",
+                                        R"(<geometry><box size="0.2 0.1 0.3"/></geometry>)"};
+  World world;
+  world.obstacles.push_back(obstacle(Sphere{0.2}, {1, 0, 0}));
+  world.obstacles.push_back(obstacle(Cylinder{0.15, 0.5}, {0.35, 0.15, 0.1}));
+  world.obstacles.push_back(obstacle(Capsule{0.05, 0.4}, {0.8, -0.12, 0}));
+  for (const std::string& probe : probes) {
+    auto robot = registry().createRobotModel("urdf", probeSource(probe));
+    auto backend = registry().createCollisionBackend(GetParam(), *robot, world, {});
+    for (double q : {0.8, 0.4}) {
+      const Eigen::VectorXd at = Eigen::VectorXd::Constant(1, q);
+      const DistanceResult first = backend->distance(at, true);
+      ASSERT_LT(first.distance, 0.0) << probe << " q = " << q;
+      std::vector<std::vector<double>> churn;
+      for (int repeat = 0; repeat < 30; ++repeat) {
+        churn.emplace_back(std::size_t(1 + 13 * repeat));
+        const DistanceResult again = backend->distance(at, true);
+        ASSERT_EQ(again.distance, first.distance) << probe << " q = " << q << " repeat " << repeat;
+        ASSERT_EQ(again.gradient, first.gradient) << probe << " q = " << q;
+      }
+    }
+  }
+  // The sphere probe at q = 0.8 overlaps the ball by 0.3 - 0.2 = 0.1, exactly.
+  auto robot = registry().createRobotModel("urdf", probeSource(probes[0]));
+  auto backend = registry().createCollisionBackend(GetParam(), *robot, world, {});
+  EXPECT_NEAR(backend->distance(Eigen::VectorXd::Constant(1, 0.8)).distance, -0.1, 1e-9);
+}
+
 TEST_P(Conformance, PaddingIsSubtractedOnce) {
   auto robot =
       registry().createRobotModel("urdf", probeSource(R"(<geometry><sphere radius="0.1"/></geometry>)"));
