@@ -202,6 +202,12 @@ DistanceResult PlanarPolygonBackend::doDistance(const std::vector<Eigen::Isometr
   return query(link_poses, context, -infinity, infinity);
 }
 
+DistanceResult PlanarPolygonBackend::doDistanceBelow(const std::vector<Eigen::Isometry3d>& link_poses,
+                                                     QueryContext& context, double enough) const {
+  if (!(enough > 0.0)) return doDistance(link_poses, context);  // as PartBackend's
+  return query(link_poses, context, -std::numeric_limits<double>::infinity(), enough);
+}
+
 bool PlanarPolygonBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses,
                                          QueryContext& context) const {
   // Only pairs that may touch matter: a box gap above zero cannot hide a collision.

@@ -28,6 +28,8 @@ class PlanarPolygonBackend final : public CollisionBackend {
  protected:
   DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses,
                             QueryContext& context) const override;
+  DistanceResult doDistanceBelow(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context,
+                                 double enough) const override;
   bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const override;
 
  private:

@@ -1,6 +1,7 @@
 // Every collision-backend plugin, on the bundled problems it can take: the distance and the
 // boolean check agree, gradients match finite differences, padding lowers obstacle
-// distances by exactly the padding, and the closest bodies are named.
+// distances by exactly the padding, the closest bodies are named, and a distance asked only
+// below a bound is exact below it.
 #include <map>
 
 #include "conformance/conformance.h"
@@ -62,6 +63,32 @@ TEST_P(CollisionBackendConformance, DistanceAndBooleanCheckAgree) {
     }
     EXPECT_GT(free, 0) << s.problem.file;
     EXPECT_GT(colliding, 0) << s.problem.file << ": the samples should hit obstacles too";
+  }
+}
+
+TEST_P(CollisionBackendConformance, DistanceBelowIsExactBelowItsBoundAndAtLeastItAbove) {
+  std::mt19937 rng(7);
+  for (const Loaded& s : scenes()) {
+    const CollisionBackend& backend = *s.scene.backend;
+    int below = 0, above = 0;
+    for (int sample = 0; sample < 200; ++sample) {
+      const Configuration q = randomConfiguration(*s.scene.robot, rng);
+      const std::vector<Eigen::Isometry3d> poses = s.scene.robot->linkPoses(q);
+      const double exact = backend.distanceAt(poses).distance;
+      for (double enough : {exact - 0.05, exact - 1e-6, exact + 1e-6, exact + 0.05, 0.0, 0.1}) {
+        const DistanceResult bounded = backend.distanceBelowAt(poses, enough);
+        if (exact < enough) {
+          EXPECT_EQ(bounded.distance, exact)
+              << s.problem.file << " sample " << sample << " enough " << enough;
+          ++below;
+        } else {
+          EXPECT_GE(bounded.distance, enough) << s.problem.file << " sample " << sample << " exact " << exact;
+          ++above;
+        }
+      }
+    }
+    EXPECT_GT(below, 100);
+    EXPECT_GT(above, 100);
   }
 }
 

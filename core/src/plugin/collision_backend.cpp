@@ -60,6 +60,21 @@ DistanceResult CollisionBackend::distanceAt(const std::vector<Eigen::Isometry3d>
   return result;
 }
 
+DistanceResult CollisionBackend::distanceBelowAt(const std::vector<Eigen::Isometry3d>& link_poses,
+                                                 double enough) const {
+  QueryContext& context = threadContext();
+  DistanceResult result = namingFaults(*this, [&] { return doDistanceBelow(link_poses, context, enough); });
+  if (std::isnan(result.distance)) {
+    throw std::runtime_error("collision backend '" + name() + "' returned a distance that is not a number");
+  }
+  return result;
+}
+
+DistanceResult CollisionBackend::doDistanceBelow(const std::vector<Eigen::Isometry3d>& link_poses,
+                                                 QueryContext& context, double) const {
+  return doDistance(link_poses, context);
+}
+
 DistanceResult CollisionBackend::distance(const Configuration& q, bool with_gradient) const {
   return distance(q, threadContext(), with_gradient);
 }

@@ -31,6 +31,20 @@ struct Interval {
   }
 };
 
+/** The distance at the middle of `piece` (whose local rate there is `sm`) from which both
+ *  halves are certified above `certified` and the sample stays above `sampled`, with a hair
+ *  to spare: any larger distance decides the same, so the query need not find it. */
+double certifyingDistance(const Interval& piece, double sm, const SegmentRates& rates, double sampled,
+                          double certified) {
+  const double tm = 0.5 * (piece.t0 + piece.t1);
+  const Interval left{piece.t0, piece.d0, piece.s0, tm, 0.0, sm},
+      right{tm, 0.0, sm, piece.t1, piece.d1, piece.s1};
+  // A half's bound 0.5 (d_end + d_mid - rate h) exceeds `certified` once d_mid exceeds this.
+  const double needed = std::max({sampled, 2.0 * certified + left.rate(rates) * (tm - piece.t0) - piece.d0,
+                                  2.0 * certified + right.rate(rates) * (piece.t1 - tm) - piece.d1});
+  return needed + 1e-9 * (1.0 + std::abs(needed));
+}
+
 }  // namespace
 
 PathChecker::PathChecker(const RobotModel& robot, const CollisionBackend& backend)
@@ -110,8 +124,12 @@ bool PathChecker::segmentKeeps(const Configuration& a, double da, const Configur
     if (++evaluations > kMaxEvaluationsPerSegment) return false;  // not certifiable: refuse
     if (outOfTime(evaluations)) return false;
     const double tm = 0.5 * (piece.t0 + piece.t1);
-    double sm = 0.0;
-    const double dm = sample(a + tm * (b - a), travel, sm);
+    const std::vector<Eigen::Isometry3d> poses = robot_.linkPoses(a + tm * (b - a));
+    const double sm = localRate(poses, travel);
+    // Exact below `enough`; above it, `enough` itself: a lower bound that decides as the
+    // exact distance would, both halves certified.
+    const double enough = certifyingDistance(piece, sm, rates, sampled, certified);
+    const double dm = std::min(backend_.distanceBelowAt(poses, enough).distance, enough);
     if (dm <= sampled) return false;
     pending.push_back({piece.t0, piece.d0, piece.s0, tm, dm, sm});
     pending.push_back({tm, dm, sm, piece.t1, piece.d1, piece.s1});

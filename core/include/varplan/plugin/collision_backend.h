@@ -68,6 +68,11 @@ class CollisionBackend {
    *  gradient: lets one backend wrap another, and callers that hold the poses reuse them. */
   DistanceResult distanceAt(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const;
   DistanceResult distanceAt(const std::vector<Eigen::Isometry3d>& link_poses) const;
+  /** \brief distanceAt() where only a distance below `enough` matters: exact when the least
+   *  distance is below `enough`, otherwise some value >= enough (not a bound of the true
+   *  least distance, which is >= enough too). Backends with a pair search skip the pairs that
+   *  cannot come below it; PathChecker asks for what would certify a piece of a segment. */
+  DistanceResult distanceBelowAt(const std::vector<Eigen::Isometry3d>& link_poses, double enough) const;
 
   const RobotModel& robot() const { return robot_; }
   const World& world() const { return world_; }
@@ -97,6 +102,9 @@ class CollisionBackend {
    *  buffers come from the context (context.scratch<T>(this)). */
   virtual DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses,
                                     QueryContext& context) const = 0;
+  /** \brief distanceBelowAt()'s hook; the default answers doDistance(). */
+  virtual DistanceResult doDistanceBelow(const std::vector<Eigen::Isometry3d>& link_poses,
+                                         QueryContext& context, double enough) const;
   /** \brief Boolean check; backends may override with an early-exit test. */
   virtual bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const;
 

@@ -14,7 +14,7 @@
 
 namespace varplan {
 /** \brief Bumped whenever an interface in core changes its layout or virtual table. */
-inline constexpr int kPluginAbiVersion = 6;
+inline constexpr int kPluginAbiVersion = 7;
 }  // namespace varplan
 
 #define VARPLAN_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))

@@ -1,6 +1,7 @@
 #include "varplan/kit/spatial/closest_pair_search.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <tuple>
 
@@ -68,7 +69,7 @@ DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vect
   while (end != candidates.begin()) {
     std::pop_heap(candidates.begin(), end, later);
     Bounded& candidate = *(end - 1);
-    if (candidate.lower >= best.distance) break;
+    if (candidate.lower >= best.distance || candidate.lower > ignore_above) break;
     if (refine && !candidate.refined) {
       candidate.lower = std::max(candidate.lower, refine(candidate.pair));
       candidate.refined = true;
@@ -76,7 +77,10 @@ DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vect
       continue;
     }
     --end;
-    DistanceResult result = exact(candidate.pair, best.distance);
+    // Nothing above ignore_above matters: it bounds a pair's query as the best so far does.
+    DistanceResult result =
+        exact(candidate.pair,
+              std::min(best.distance, std::nextafter(ignore_above, std::numeric_limits<double>::infinity())));
     if (result.distance < best.distance) best = std::move(result);
     if (best.distance <= stop_at) break;
   }

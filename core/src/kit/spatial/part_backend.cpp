@@ -127,6 +127,14 @@ DistanceResult PartBackend::doDistance(const std::vector<Eigen::Isometry3d>& lin
                std::numeric_limits<double>::infinity());
 }
 
+DistanceResult PartBackend::doDistanceBelow(const std::vector<Eigen::Isometry3d>& link_poses,
+                                            QueryContext& context, double enough) const {
+  // A bound at or below contact would skip pairs by their coarse depths, which EPA gives only
+  // to its tolerance: the full query then.
+  if (!(enough > 0.0)) return doDistance(link_poses, context);
+  return query(link_poses, context, -std::numeric_limits<double>::infinity(), enough);
+}
+
 bool PartBackend::pairCollides(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                                const Eigen::Isometry3d& pose_b) const {
   return pairDistance(geometry_a, pose_a, geometry_b, pose_b).distance <= 0.0;

@@ -53,8 +53,9 @@ struct PairQueue {
  * Pairs are visited in increasing order of their box gap (less the padding; pairs whose boxes
  * overlap first, since they may overlap by any depth, so a penetration is the deepest); the search
  * stops when the next gap is no smaller than the best distance, or when the best is at
- * or below stop_at; pairs whose gap exceeds ignore_above are never visited. The result
- * has distance +inf when no pair was visited.
+ * or below stop_at; pairs whose gap (or refined bound) exceeds ignore_above are never visited,
+ * and exact() is asked only for what beats it too, so a least distance above ignore_above comes
+ * back as some value above it. The result has distance +inf when no pair was visited.
  *
  * `refine(pair)`, when given, is a cheaper lower bound of the padded distance than exact()
  * (of coarser geometry, say): a pair that reaches the front of the queue is first given

@@ -88,6 +88,8 @@ class PartBackend : public CollisionBackend {
 
   DistanceResult doDistance(const std::vector<Eigen::Isometry3d>& link_poses,
                             QueryContext& context) const override;
+  DistanceResult doDistanceBelow(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context,
+                                 double enough) const override;
   bool doInCollision(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const override;
 
  private:
