@@ -32,8 +32,9 @@ struct Penetration {
   Eigen::Vector3d point_b = Eigen::Vector3d::Zero();
 };
 
-/** \brief The penetration of convex solids a and b, or nothing where GJK finds them apart
- *  (or their cores are too flat to hold a tetrahedron).
+/** \brief The penetration of convex solids a and b, or nothing where GJK finds them apart.
+ *  Cores whose difference is flat (two segments in one plane, two points) and holds the
+ *  origin have no depth of their own: the radii give it, out of the flat.
  *
  * Every step is a plain loop over arrays in a fixed order, so equal inputs give equal bits:
  * the reason this exists beside FCL's libccd EPA, whose hash sets of pointers make its last
