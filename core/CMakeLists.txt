@@ -15,6 +15,7 @@ add_library(varplan_core SHARED
   src/kit/trajectory/blended_path.cpp
   src/kit/trajectory/time_parametrization.cpp
   src/kit/trajectory/trajectory_sampling.cpp
+  src/pipeline/mesh_refinement.cpp
   src/pipeline/method.cpp
   src/pipeline/multi_start.cpp
   src/pipeline/derived_settings.cpp

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mesh_refinement.h"
 #include "varplan/plugin/path_utils.h"
 
 namespace varplan {
@@ -20,12 +21,18 @@ constexpr int kPushOutIterations = 25;      // per round: continuation needs no 
 /** With a clearance to keep, iterates may come this share closer than the path they start
  *  from: a path resting on its own floor cannot move at all (measured in docs/defaults.md). */
 constexpr double kFloorSlack = 0.1;
+/** Mesh points refineDips may add, as a share of the mesh: bounds the relaxation's cost. */
+constexpr double kMostAddedShare = 0.5;
 
-/** Least distance over the interior mesh points (the ends are fixed, whatever they clear). */
-double interiorClearance(const PathChecker& checker, const Path& path) {
+/** Least distance at the interior mesh points and where the relaxation's forces act between
+ *  them, the midpoints of the segments (fdeResidual); the ends are fixed, whatever they
+ *  clear, and so are their segments' midpoints half a segment from them. */
+double forcedClearance(const PathChecker& checker, const Path& path) {
   double least = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 1; k + 1 < path.size(); ++k)
-    least = std::min(least, checker.backend().distance(path[k], false).distance);
+  for (std::size_t k = 1; k + 1 < path.size(); ++k) {
+    least = std::min(least, checker.distance(path[k]));
+    if (k + 2 < path.size()) least = std::min(least, checker.distance(0.5 * (path[k] + path[k + 1])));
+  }
   return least;
 }
 
@@ -39,26 +46,30 @@ double firstPenaltyWeight(const PathChecker& checker, const Path& path) {
 }
 
 /** Moves the mesh points within the clearance outward (see optimizePath); every accepted
- *  iterate is certified free above `floor`. Returns the pushed path. */
-Path pushOut(const PathChecker& checker, const Path& mesh_path, VariationalSettings settings,
-             BvpSolver& solver, const ParameterSet& solver_parameters, const BvpOptions& options,
-             double floor, int& iterations) {
+ *  iterate is certified free above `floor`. Each round first adds mesh points where a
+ *  segment near an obstacle is coarser than the
+ *  clearance (refineNearObstacles), so that the penalty acts there too. Returns the pushed path. */
+detail::MeshedPath pushOut(const PathChecker& checker, const Path& mesh_path, VariationalSettings settings,
+                           BvpSolver& solver, const ParameterSet& solver_parameters,
+                           const BvpOptions& options, double floor, int& iterations) {
   settings.potential = PotentialKind::Smooth;
   settings.smooth_margin = settings.clearance;
   settings.free_iterates = true;
   const double first_weight = firstPenaltyWeight(checker, mesh_path);
-  const Eigen::VectorXd mesh = uniformParameters(mesh_path.size());
-  Path current = mesh_path;
+  const auto most_points =
+      static_cast<std::size_t>(static_cast<double>(mesh_path.size()) * (1.0 + kMostAddedShare));
+  detail::MeshedPath current{mesh_path, uniformParameters(mesh_path.size())};
   BvpOptions round_options = options;
   round_options.max_iterations = std::min(options.max_iterations, kPushOutIterations);
   for (int round = 0; round < kPushOutRounds; ++round) {
-    if (interiorClearance(checker, current) >= kPushOutSatisfied * settings.clearance) break;
+    current = detail::refineNearObstacles(checker, current, settings.clearance, most_points);
+    if (forcedClearance(checker, current.points) >= kPushOutSatisfied * settings.clearance) break;
     settings.smooth_weight = first_weight * std::pow(10.0, round);
-    const VariationalBvp problem(checker, settings, mesh, floor);
+    const VariationalBvp problem(checker, settings, current.mesh, floor);
     const BvpResult result =
-        solver.solve(problem, problem.meshSolution(current), round_options, solver_parameters);
+        solver.solve(problem, problem.meshSolution(current.points), round_options, solver_parameters);
     iterations += result.iterations;
-    if (result.iterations > 0) current = problem.pathOf(result.Z);
+    if (result.iterations > 0) current.points = problem.pathOf(result.Z);
     if (result.stopped_by == BvpStop::TimeLimit || result.stopped_by == BvpStop::Cancelled) break;
   }
   return current;
@@ -212,14 +223,17 @@ OptimizationOutcome optimizePath(const PathChecker& checker, const Path& seed,
   double clearance =
       mesh_path.size() >= seed.size() ? settings.seed_clearance : std::numeric_limits<double>::quiet_NaN();
   OptimizationOutcome outcome;
+  Eigen::VectorXd mesh = uniformParameters(mesh_path.size());
   if (settings.clearance > 0.0) {
     if (std::isnan(clearance)) clearance = checker.pathDistance(mesh_path).lower_bound;
     const double seed_floor = std::max(0.0, clearance - PathChecker::kAbsTolerance);
-    mesh_path = pushOut(checker, mesh_path, settings, solver, solver_parameters, options, seed_floor,
-                        outcome.push_out_iterations);
+    detail::MeshedPath pushed = pushOut(checker, mesh_path, settings, solver, solver_parameters, options,
+                                        seed_floor, outcome.push_out_iterations);
+    mesh_path = std::move(pushed.points);
+    mesh = std::move(pushed.mesh);
     if (outcome.push_out_iterations > 0) clearance = std::numeric_limits<double>::quiet_NaN();
   }
-  const VariationalBvp problem(checker, settings, uniformParameters(mesh_path.size()),
+  const VariationalBvp problem(checker, settings, mesh,
                                relaxationFloor(checker, mesh_path, clearance, settings));
   if (record_history) {
     auto user = options.on_iterate;

@@ -117,9 +117,12 @@ struct OptimizationOutcome {
  *
  *  With settings.clearance > 0 the path is first pushed out: the smooth penalty with that
  *  margin, whose force does not fade at contact as eq. (6)'s does, minimised in rounds of
- *  growing weight with every iterate certified free, until the mesh points keep the
- *  clearance or stop moving. A seed that grazes an obstacle then no longer pins the
- *  relaxation to the floor below.
+ *  growing weight with every iterate certified free, until the interior mesh points and
+ *  segment midpoints keep the clearance or stop moving. A seed that grazes an obstacle then
+ *  no longer pins the relaxation to the floor below. Each round first bisects the segments
+ *  that come within half the clearance and are coarser than it (up to half as many points
+ *  again), so that a dip between two mesh points is pushed too; the mesh is then no longer
+ *  uniform.
  *
  *  Iterates must stay within the limits and keep a certified clearance above
  *  min(seed clearance, peakForceDistance()) less the certification tolerance. Below the

@@ -1,0 +1,27 @@
+#pragma once
+// Mesh points added where a segment dips between them; used by optimizePath, not installed.
+#include <cstddef>
+
+#include <Eigen/Core>
+
+#include "varplan/plugin/path_checker.h"
+
+namespace varplan::detail {
+
+/** A path and the parameter u in [0, 1] of each of its points: the relaxation's mesh. */
+struct MeshedPath {
+  Path points;
+  Eigen::VectorXd mesh;
+};
+
+/** Bisects, worst first, every segment near an obstacle (its continuous least distance
+ *  below half the clearance) along which a body point may move farther than the clearance
+ *  (RobotModel::sweepBounds), until none is left or the path has `most_points` points. The
+ *  relaxation's forces act at segment midpoints only (the box scheme, fdeResidual), so on a
+ *  mesh coarser than the clearance a dip between two mesh points (a finger passing a can)
+ *  would stay where the shortener left it. The points added lie on the path at their own
+ *  parameters: the curve does not change. */
+MeshedPath refineNearObstacles(const PathChecker& checker, const MeshedPath& path, double clearance,
+                               std::size_t most_points);
+
+}  // namespace varplan::detail
