@@ -1,5 +1,6 @@
 #include "mesh_refinement.h"
 
+#include <algorithm>
 #include <map>
 #include <queue>
 #include <utility>
@@ -12,6 +13,12 @@ namespace {
  *  points see the obstacle themselves; refining there cost 1.5x the relaxation's time on
  *  the staged Panda problems for no gain in clearance (docs/defaults.md). */
 constexpr double kNearShare = 0.5;
+/** Of the distance at the segment's midpoint, where the box scheme samples the forces: a
+ *  segment whose least distance is not below it is seen by the forces already (a path
+ *  along a narrow passage). Refining every segment below kNearShare put the cap's 50 % more
+ *  points on most planar problems of the tune half for the same lengths and least
+ *  distances at 1.4 times the relaxation's time. */
+constexpr double kDipShare = 0.5;
 
 /** One segment of the path being refined, keyed by the parameter of its first end. */
 struct Piece {
@@ -25,13 +32,17 @@ class Refiner {
       : checker_(checker), sweep_(checker.robot().sweepBounds()), clearance_(clearance) {}
 
   /** Keeps the piece; queues it, worst first, if a body point may move farther than the
-   *  clearance along it while its continuous least distance is below kNearShare of it. */
+   *  clearance along it and it dips: its continuous least distance below kNearShare of the
+   *  clearance and below kDipShare of the distance at its midpoint. */
   void add(const Piece& piece) {
     pieces_.emplace(piece.ua, piece);
     if (sweep_.dot((piece.b - piece.a).cwiseAbs()) <= clearance_) return;
+    const double middle = checker_.distance(0.5 * (piece.a + piece.b));
+    const double threshold = std::min(kNearShare * clearance_, kDipShare * middle);
+    if (!(threshold > 0.0)) return;
     const double least =
-        checker_.segmentDistance(piece.a, piece.da, piece.b, piece.db, kNearShare * clearance_).upper_bound;
-    if (least < kNearShare * clearance_) queue_.emplace(-least, piece.ua);
+        checker_.segmentDistance(piece.a, piece.da, piece.b, piece.db, threshold).upper_bound;
+    if (least < threshold) queue_.emplace(-least, piece.ua);
   }
 
   /** Splits the worst queued piece at its midpoint; false when none is queued. */
@@ -71,8 +82,9 @@ class Refiner {
 }  // namespace
 
 MeshedPath refineNearObstacles(const PathChecker& checker, const MeshedPath& path, double clearance,
-                               std::size_t most_points) {
+                               std::size_t most_points, double certified_least) {
   if (!(clearance > 0.0) || path.points.size() < 2 || path.points.size() >= most_points) return path;
+  if (certified_least >= kNearShare * clearance) return path;  // no segment can qualify
   Refiner refiner(checker, clearance);
   std::vector<double> distance(path.points.size());
   for (std::size_t k = 0; k < path.points.size(); ++k) distance[k] = checker.distance(path.points[k]);

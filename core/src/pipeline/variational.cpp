@@ -62,7 +62,8 @@ detail::MeshedPath pushOut(const PathChecker& checker, const Path& mesh_path, Va
   BvpOptions round_options = options;
   round_options.max_iterations = std::min(options.max_iterations, kPushOutIterations);
   for (int round = 0; round < kPushOutRounds; ++round) {
-    current = detail::refineNearObstacles(checker, current, settings.clearance, most_points);
+    // The path and every accepted iterate keep a certified distance above the floor.
+    current = detail::refineNearObstacles(checker, current, settings.clearance, most_points, floor);
     if (forcedClearance(checker, current.points) >= kPushOutSatisfied * settings.clearance) break;
     settings.smooth_weight = first_weight * std::pow(10.0, round);
     const VariationalBvp problem(checker, settings, current.mesh, floor);

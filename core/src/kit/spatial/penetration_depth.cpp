@@ -33,11 +33,17 @@ class MinkowskiDifference {
 
 using Simplex = std::vector<Vertex>;
 
+/** The parameter t of the point a + t (b - a) of the line through a and b nearest the origin. */
+double nearestParameter(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d edge = b - a;
+  return -a.dot(edge) / std::max(edge.squaredNorm(), std::numeric_limits<double>::min());
+}
+
 /** Keeps the vertices of the feature of segment (s[0], s[1]) nearest the origin; returns
  *  the nearest point. */
 Eigen::Vector3d reduceSegment(Simplex& s) {
   const Eigen::Vector3d edge = s[1].w - s[0].w;
-  const double t = -s[0].w.dot(edge) / std::max(edge.squaredNorm(), std::numeric_limits<double>::min());
+  const double t = nearestParameter(s[0].w, s[1].w);
   if (t <= 0.0) s = {s[0]};
   if (t >= 1.0) s = {s[1]};
   return t <= 0.0 || t >= 1.0 ? s[0].w : Eigen::Vector3d(s[0].w + t * edge);
@@ -166,8 +172,7 @@ GjkOutcome gjk(const MinkowskiDifference& difference) {
 std::pair<Eigen::Vector3d, Eigen::Vector3d> witnesses(const Simplex& s) {
   Eigen::Vector3d weights(1.0, 0.0, 0.0);
   if (s.size() == 2) {
-    const Eigen::Vector3d edge = s[1].w - s[0].w;
-    const double t = std::clamp(-s[0].w.dot(edge) / std::max(edge.squaredNorm(), 1e-300), 0.0, 1.0);
+    const double t = std::clamp(nearestParameter(s[0].w, s[1].w), 0.0, 1.0);
     weights = {1.0 - t, t, 0.0};
   } else if (s.size() == 3) {
     weights = nearestWeights(s[0].w, s[1].w, s[2].w);
