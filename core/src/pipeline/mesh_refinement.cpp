@@ -24,6 +24,7 @@ constexpr double kDipShare = 0.5;
 struct Piece {
   Configuration a, b;
   double ua, ub, da, db;
+  double dm = 0.0;  // at the midpoint: set by Refiner::add
 };
 
 class Refiner {
@@ -34,11 +35,14 @@ class Refiner {
   /** Keeps the piece; queues it, worst first, if a body point may move farther than the
    *  clearance along it and it dips: its continuous least distance below kNearShare of the
    *  clearance and below kDipShare of the distance at its midpoint. */
-  void add(const Piece& piece) {
+  void add(Piece piece) {
+    if (sweep_.dot((piece.b - piece.a).cwiseAbs()) <= clearance_) {
+      pieces_.emplace(piece.ua, piece);
+      return;
+    }
+    piece.dm = checker_.distance(0.5 * (piece.a + piece.b));
     pieces_.emplace(piece.ua, piece);
-    if (sweep_.dot((piece.b - piece.a).cwiseAbs()) <= clearance_) return;
-    const double middle = checker_.distance(0.5 * (piece.a + piece.b));
-    const double threshold = std::min(kNearShare * clearance_, kDipShare * middle);
+    const double threshold = std::min(kNearShare * clearance_, kDipShare * piece.dm);
     if (!(threshold > 0.0)) return;
     const double least =
         checker_.segmentDistance(piece.a, piece.da, piece.b, piece.db, threshold).upper_bound;
@@ -52,9 +56,9 @@ class Refiner {
     queue_.pop();
     pieces_.erase(piece.ua);
     const Configuration middle = 0.5 * (piece.a + piece.b);
-    const double um = 0.5 * (piece.ua + piece.ub), dm = checker_.distance(middle);
-    add({piece.a, middle, piece.ua, um, piece.da, dm});
-    add({middle, piece.b, um, piece.ub, dm, piece.db});
+    const double um = 0.5 * (piece.ua + piece.ub);
+    add({piece.a, middle, piece.ua, um, piece.da, piece.dm});
+    add({middle, piece.b, um, piece.ub, piece.dm, piece.db});
     return true;
   }
 

@@ -21,7 +21,7 @@ constexpr int kPushOutIterations = 25;      // per round: continuation needs no 
 /** With a clearance to keep, iterates may come this share closer than the path they start
  *  from: a path resting on its own floor cannot move at all (measured in docs/defaults.md). */
 constexpr double kFloorSlack = 0.1;
-/** Mesh points refineDips may add, as a share of the mesh: bounds the relaxation's cost. */
+/** Mesh points refineNearObstacles may add, as a share of the mesh: bounds the relaxation's cost. */
 constexpr double kMostAddedShare = 0.5;
 
 /** Least distance at the interior mesh points and where the relaxation's forces act between
@@ -46,9 +46,9 @@ double firstPenaltyWeight(const PathChecker& checker, const Path& path) {
 }
 
 /** Moves the mesh points within the clearance outward (see optimizePath); every accepted
- *  iterate is certified free above `floor`. Each round first adds mesh points where a
- *  segment near an obstacle is coarser than the
- *  clearance (refineNearObstacles), so that the penalty acts there too. Returns the pushed path. */
+ *  iterate is certified free above `floor`. Each round first bisects the segments that dip
+ *  between their mesh points (refineNearObstacles), so that the penalty acts there too.
+ *  Returns the pushed path and its mesh. */
 detail::MeshedPath pushOut(const PathChecker& checker, const Path& mesh_path, VariationalSettings settings,
                            BvpSolver& solver, const ParameterSet& solver_parameters,
                            const BvpOptions& options, double floor, int& iterations) {
