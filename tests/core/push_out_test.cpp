@@ -112,7 +112,10 @@ TEST(PushOut, ADipBetweenTwoMeshPointsIsMovedOutToTheStatedClearance) {
     double least = 1e9;
     for (const Configuration& q : resamplePath(probe.seed, 2001)) {
       const double d = probe.backend->distance(q, false).distance;
-      if (d < least) least = d, dip = q[0];
+      if (d < least) {
+        least = d;
+        dip = q[0];
+      }
     }
   }
   GrazingSwing scene(0.05, dip - 0.25 * kSpacing - (-0.6 + 4 * kSpacing));  // point 4 a quarter before

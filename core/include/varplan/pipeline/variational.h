@@ -120,9 +120,9 @@ struct OptimizationOutcome {
  *  growing weight with every iterate certified free, until the interior mesh points and
  *  segment midpoints keep the clearance or stop moving. A seed that grazes an obstacle then
  *  no longer pins the relaxation to the floor below. Each round first bisects the segments
- *  that come within half the clearance and are coarser than it (up to half as many points
- *  again), so that a dip between two mesh points is pushed too; the mesh is then no longer
- *  uniform.
+ *  that dip between their mesh points (closer than half the clearance and than half the
+ *  distance at their midpoint; up to half as many points again), so that the penalty acts
+ *  there too; the mesh is then no longer uniform.
  *
  *  Iterates must stay within the limits and keep a certified clearance above
  *  min(seed clearance, peakForceDistance()) less the certification tolerance. Below the
