@@ -88,6 +88,19 @@ TEST_F(PathCheckerTest, SegmentKeepsSamplesAboveOneLevelAndProvesAnother) {
   EXPECT_THROW(checker_->segmentKeeps(a, da, b, db, 0.5 * m, 0.6 * m), std::invalid_argument);
 }
 
+/** pathKeeps: the same two levels over a whole path, and pathFree() is its single level. */
+TEST_F(PathCheckerTest, PathKeepsSamplesAboveOneLevelAndProvesAnother) {
+  const Path path{Eigen::Vector2d(0, deg(100)), Eigen::Vector2d(deg(45), deg(100)),
+                  Eigen::Vector2d(deg(90), deg(100))};
+  const double m = checker_->pathDistance(path).lower_bound;
+  ASSERT_GT(m, 0.1);
+  EXPECT_TRUE(checker_->pathKeeps(path, 0.99 * m, 0.9 * m));
+  EXPECT_FALSE(checker_->pathKeeps(path, 1.5 * m, 0.9 * m));
+  EXPECT_TRUE(checker_->pathFree(path, 0.9 * m));
+  EXPECT_FALSE(checker_->pathFree(path, 1.01 * m + PathChecker::kAbsTolerance));
+  EXPECT_FALSE(checker_->pathKeeps({}, 0.0, 0.0));
+}
+
 TEST_F(PathCheckerTest, PathDistanceStopsRefiningAtEnough) {
   const Path path{Eigen::Vector2d(0, deg(100)), Eigen::Vector2d(deg(45), deg(100)),
                   Eigen::Vector2d(deg(90), deg(100))};

@@ -21,6 +21,10 @@ constexpr int kPushOutIterations = 25;      // per round: continuation needs no 
 /** With a clearance to keep, iterates may come this share closer than the path they start
  *  from: a path resting on its own floor cannot move at all (measured in docs/defaults.md). */
 constexpr double kFloorSlack = 0.1;
+/** Every distance an iterate's check samples stays above the floor; the continuous path is
+ *  proved above this share of it. Proving the floor itself where a path rests just above it
+ *  takes fine bisection: on the Panda the check was 77 % of a plan's time (docs/variational.md). */
+constexpr double kCertifiedShareOfFloor = 0.75;
 /** Mesh points refineNearObstacles may add, as a share of the mesh: bounds the relaxation's cost. */
 constexpr double kMostAddedShare = 0.5;
 
@@ -188,7 +192,7 @@ Path VariationalBvp::pathOf(const Eigen::MatrixXd& Z) const {
 
 bool VariationalBvp::admissible(const Eigen::MatrixXd& Z) const {
   if (!settings_.free_iterates) return Z.allFinite();
-  return checker_.pathFree(pathOf(Z), clearance_floor_);
+  return checker_.pathKeeps(pathOf(Z), clearance_floor_, kCertifiedShareOfFloor * clearance_floor_);
 }
 
 void VariationalBvp::project(Eigen::MatrixXd& Z) const {

@@ -230,6 +230,10 @@ ContinuousDistance PathChecker::pathDistance(const Path& path, double enough) co
 }
 
 bool PathChecker::pathFree(const Path& path, double clearance) const {
+  return pathKeeps(path, clearance, clearance);
+}
+
+bool PathChecker::pathKeeps(const Path& path, double sampled, double certified) const {
   if (path.empty()) return false;
   for (const Configuration& q : path) {
     if (!robot_.withinLimits(q)) return false;
@@ -237,10 +241,10 @@ bool PathChecker::pathFree(const Path& path, double clearance) const {
   std::vector<double> distances(path.size());
   for (std::size_t k = 0; k < path.size(); ++k) {
     distances[k] = distance(path[k]);
-    if (distances[k] <= clearance) return false;
+    if (distances[k] <= sampled) return false;
   }
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    if (!segmentFree(path[k], distances[k], path[k + 1], distances[k + 1], clearance)) return false;
+    if (!segmentKeeps(path[k], distances[k], path[k + 1], distances[k + 1], sampled, certified)) return false;
   }
   return true;
 }

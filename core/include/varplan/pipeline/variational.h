@@ -61,7 +61,8 @@ double peakForceDistance(double c2, double d0);
  *  keep the whole continuous path within the limits and collision-free (admissible()). */
 class VariationalBvp final : public BoundaryValueProblem {
  public:
-  /** \param clearance_floor admissible iterates keep a certified distance above it. */
+  /** \param clearance_floor admissible iterates keep every distance their check samples above
+   *  it, and the whole continuous path certified above three quarters of it. */
   VariationalBvp(const PathChecker& checker, VariationalSettings settings, Eigen::VectorXd mesh,
                  double clearance_floor = 0.0);
 
@@ -73,7 +74,8 @@ class VariationalBvp final : public BoundaryValueProblem {
   Eigen::MatrixXd rhsJacobian(const Eigen::VectorXd& z) const override;
   std::vector<int> fixedAtStart() const override;
   std::vector<int> fixedAtEnd() const override;
-  /** With free_iterates, the whole continuous path within the limits and above the floor;
+  /** With free_iterates, the whole continuous path within the limits, its samples above the
+   *  floor and its certified distance above three quarters of it;
    *  otherwise (a smooth penalty from a colliding guess) any finite path: project() keeps the
    *  limits. */
   bool admissible(const Eigen::MatrixXd& Z) const override;
@@ -124,8 +126,9 @@ struct OptimizationOutcome {
  *  distance at their midpoint; up to half as many points again), so that the penalty acts
  *  there too; the mesh is then no longer uniform.
  *
- *  Iterates must stay within the limits and keep a certified clearance above
- *  min(seed clearance, peakForceDistance()) less the certification tolerance. Below the
+ *  Iterates must stay within the limits and keep their sampled distances above the floor
+ *  min(seed clearance, peakForceDistance()) less the certification tolerance (less a tenth
+ *  with a clearance to keep), the continuous path certified above three quarters of it. Below the
  *  peak-force distance the potential stops pushing harder as the path gets closer, and
  *  Newton's method is drawn to spurious stationary paths on obstacle surfaces (where P is
  *  flat at c1); the floor keeps the paper's margin without any problem-specific constant. */

@@ -79,6 +79,9 @@ class PathChecker {
   /** \brief Whether every point is within limits and the whole continuous path is free
    *  (its distance certified above `clearance`, zero by default). */
   bool pathFree(const Path& path, double clearance = 0.0) const;
+  /** \brief Same with a margin for the proof, as segmentKeeps(): every point within limits,
+   *  every distance sampled above `sampled`, the whole path certified above `certified`. */
+  bool pathKeeps(const Path& path, double sampled, double certified) const;
 
   static constexpr double kAbsTolerance = 1e-4;  ///< contract: certified within 1e-4 absolute
   static constexpr double kRelTolerance = 1e-3;  ///< ... or 1e-3 relative
