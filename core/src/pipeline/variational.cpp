@@ -49,10 +49,12 @@ double firstPenaltyWeight(const PathChecker& checker, const Path& path) {
   return length * length / reach;
 }
 
-/** Moves the mesh points within the clearance outward (see optimizePath); every accepted
- *  iterate is certified free above `floor`. Each round first bisects the segments that dip
- *  between their mesh points (refineNearObstacles), so that the penalty acts there too.
- *  Returns the pushed path and its mesh. */
+/** Moves the mesh points within the clearance outward (see optimizePath); the path it starts
+ *  from is certified above `floor`, every accepted iterate keeps its samples above `floor`
+ *  and is certified above kCertifiedShareOfFloor of it (VariationalBvp::admissible). Each
+ *  round first bisects the segments that dip between their mesh points
+ *  (refineNearObstacles), so that the penalty acts there too. Returns the pushed path and
+ *  its mesh. */
 detail::MeshedPath pushOut(const PathChecker& checker, const Path& mesh_path, VariationalSettings settings,
                            BvpSolver& solver, const ParameterSet& solver_parameters,
                            const BvpOptions& options, double floor, int& iterations) {
@@ -65,16 +67,19 @@ detail::MeshedPath pushOut(const PathChecker& checker, const Path& mesh_path, Va
   detail::MeshedPath current{mesh_path, uniformParameters(mesh_path.size())};
   BvpOptions round_options = options;
   round_options.max_iterations = std::min(options.max_iterations, kPushOutIterations);
+  double certified_least = floor;  // of the path as it stands
   for (int round = 0; round < kPushOutRounds; ++round) {
-    // The path and every accepted iterate keep a certified distance above the floor.
-    current = detail::refineNearObstacles(checker, current, settings.clearance, most_points, floor);
+    current = detail::refineNearObstacles(checker, current, settings.clearance, most_points, certified_least);
     if (forcedClearance(checker, current.points) >= kPushOutSatisfied * settings.clearance) break;
     settings.smooth_weight = first_weight * std::pow(10.0, round);
     const VariationalBvp problem(checker, settings, current.mesh, floor);
     const BvpResult result =
         solver.solve(problem, problem.meshSolution(current.points), round_options, solver_parameters);
     iterations += result.iterations;
-    if (result.iterations > 0) current.points = problem.pathOf(result.Z);
+    if (result.iterations > 0) {
+      current.points = problem.pathOf(result.Z);
+      certified_least = kCertifiedShareOfFloor * floor;
+    }
     if (result.stopped_by == BvpStop::TimeLimit || result.stopped_by == BvpStop::Cancelled) break;
   }
   return current;
