@@ -1,6 +1,7 @@
 #include "varplan/kit/spatial/bounding_box.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace varplan {
 
@@ -27,6 +28,35 @@ double Aabb::maxNorm() const {
 double gap(const Aabb& a, const Aabb& b) {
   const Eigen::Vector3d separation = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
   return separation.norm();
+}
+
+double orientedGap(const Aabb& a, const Eigen::Isometry3d& pose_a, const Aabb& b,
+                   const Eigen::Isometry3d& pose_b) {
+  const Eigen::Vector3d half_a = 0.5 * (a.hi - a.lo), half_b = 0.5 * (b.hi - b.lo);
+  if (!(half_a.minCoeff() >= 0.0 && half_b.minCoeff() >= 0.0)) return 0.0;  // an empty box bounds nothing
+  // In a's frame: b's axes are the columns of R, its centre is t from a's centre.
+  const Eigen::Matrix3d R = pose_a.linear().transpose() * pose_b.linear();
+  const Eigen::Matrix3d abs_R = R.cwiseAbs();
+  const Eigen::Vector3d t =
+      pose_a.linear().transpose() * (pose_b * (0.5 * (b.lo + b.hi)) - pose_a * (0.5 * (a.lo + a.hi)));
+  double widest = 0.0;
+  for (int i = 0; i < 3; ++i) {  // a's face normals, then b's
+    widest = std::max(widest, std::abs(t[i]) - half_a[i] - abs_R.row(i).dot(half_b));
+    widest = std::max(widest, std::abs(R.col(i).dot(t)) - abs_R.col(i).dot(half_a) - half_b[i]);
+  }
+  for (int i = 0; i < 3; ++i) {  // a_i x b_j, whose length is sqrt(1 - R_ij^2)
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double length = std::sqrt(std::max(0.0, 1.0 - R(i, j) * R(i, j)));
+      if (length < 1e-4) continue;  // near-parallel edges: rounding would dominate; faces cover it
+      const double centres = std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j));
+      const double radii = half_a[i1] * abs_R(i2, j) + half_a[i2] * abs_R(i1, j) + half_b[j1] * abs_R(i, j2) +
+                           half_b[j2] * abs_R(i, j1);
+      widest = std::max(widest, (centres - radii) / length);
+    }
+  }
+  return widest;
 }
 
 std::optional<Aabb> primitiveBounds(const Shape& shape, double thickness) {

@@ -41,7 +41,7 @@ DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vect
                            const std::vector<std::pair<int, int>>& self_pairs, double padding,
                            const std::function<DistanceResult(const CandidatePair&, double best)>& exact,
                            PairQueue& queue, double stop_at, double ignore_above,
-                           const std::function<double(const CandidatePair&)>& refine) {
+                           const std::function<double(const CandidatePair&, double beat)>& refine) {
   using Bounded = PairQueue::Entry;
   std::vector<Bounded>& candidates = queue.entries;
   candidates.clear();
@@ -70,17 +70,17 @@ DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vect
     std::pop_heap(candidates.begin(), end, later);
     Bounded& candidate = *(end - 1);
     if (candidate.lower >= best.distance || candidate.lower > ignore_above) break;
+    // Nothing above ignore_above matters: it bounds a pair's query as the best so far does.
+    const double beat =
+        std::min(best.distance, std::nextafter(ignore_above, std::numeric_limits<double>::infinity()));
     if (refine && !candidate.refined) {
-      candidate.lower = std::max(candidate.lower, refine(candidate.pair));
+      candidate.lower = std::max(candidate.lower, refine(candidate.pair, beat));
       candidate.refined = true;
       std::push_heap(candidates.begin(), end, later);
       continue;
     }
     --end;
-    // Nothing above ignore_above matters: it bounds a pair's query as the best so far does.
-    DistanceResult result =
-        exact(candidate.pair,
-              std::min(best.distance, std::nextafter(ignore_above, std::numeric_limits<double>::infinity())));
+    DistanceResult result = exact(candidate.pair, beat);
     if (result.distance < best.distance) best = std::move(result);
     if (best.distance <= stop_at) break;
   }

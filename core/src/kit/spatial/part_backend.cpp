@@ -111,14 +111,25 @@ DistanceResult PartBackend::query(const std::vector<Eigen::Isometry3d>& link_pos
     result.normal = d.normal;
     return result;
   };
-  auto lower = [&](const CandidatePair& pair) {
+  // The parts' oriented boxes first, the backend's coarser geometry only where they leave
+  // the pair a candidate.
+  const bool coarse = hasPairLowerBounds();
+  auto lower = [&](const CandidatePair& pair, double beat) {
     const Posed p = posed(pair);
-    return pairLowerBound(p.a.geometry, p.pose_a, p.b.geometry, p.pose_b) - p.pad;
+    const double boxes = orientedLowerBound(p.a, p.pose_a, p.b, p.pose_b, p.pad);
+    if (!coarse || boxes >= beat) return boxes;
+    return std::max(boxes, pairLowerBound(p.a.geometry, p.pose_a, p.b.geometry, p.pose_b) - p.pad);
   };
-  const std::function<double(const CandidatePair&)> refine =
-      hasPairLowerBounds() ? std::function<double(const CandidatePair&)>(lower) : nullptr;
   return closestPair(scratch.boxes, obstacle_boxes_, self_pairs_, padding, exact, scratch.queue, stop_at,
-                     ignore_above, refine);
+                     ignore_above, lower);
+}
+
+double PartBackend::orientedLowerBound(const Placed& a, const Eigen::Isometry3d& pose_a, const Placed& b,
+                                       const Eigen::Isometry3d& pose_b, double padding) {
+  // Apart, the padded distance is at least the gap less the padding; overlapping boxes
+  // bound nothing (the parts in them may overlap by any depth the boxes allow).
+  const double boxes = orientedGap(a.box, pose_a, b.box, pose_b);
+  return boxes > 0.0 ? boxes - padding : -std::numeric_limits<double>::infinity();
 }
 
 DistanceResult PartBackend::doDistance(const std::vector<Eigen::Isometry3d>& link_poses,
@@ -149,23 +160,22 @@ bool PartBackend::doInCollision(const std::vector<Eigen::Isometry3d>& link_poses
   const std::vector<Eigen::Isometry3d>& poses = scratch.poses;
   const std::vector<Aabb>& boxes = scratch.boxes;
   const bool bounded = hasPairLowerBounds();
-  auto collides = [&](const Aabb& box_a, int geometry_a, const Eigen::Isometry3d& pose_a, const Aabb& box_b,
-                      int geometry_b, const Eigen::Isometry3d& pose_b) {
-    if (gap(box_a, box_b) > 0.0) return false;
-    if (bounded && pairLowerBound(geometry_a, pose_a, geometry_b, pose_b) > 0.0) return false;
-    return pairCollides(geometry_a, pose_a, geometry_b, pose_b);
+  auto collides = [&](const Aabb& box_a, const Placed& a, const Eigen::Isometry3d& pose_a, const Aabb& box_b,
+                      const Placed& b, const Eigen::Isometry3d& pose_b) {
+    if (gap(box_a, box_b) > 0.0 || orientedGap(a.box, pose_a, b.box, pose_b) > 0.0) return false;
+    if (bounded && pairLowerBound(a.geometry, pose_a, b.geometry, pose_b) > 0.0) return false;
+    return pairCollides(a.geometry, pose_a, b.geometry, pose_b);
   };
   for (std::size_t a = 0; a < robot_parts_.size(); ++a) {
     for (std::size_t o = 0; o < obstacle_parts_.size(); ++o) {
-      if (collides(boxes[a], robot_parts_[a].geometry, poses[a], obstacle_boxes_[o],
-                   obstacle_parts_[o].geometry, obstacle_parts_[o].pose))
+      if (collides(boxes[a], robot_parts_[a], poses[a], obstacle_boxes_[o], obstacle_parts_[o],
+                   obstacle_parts_[o].pose))
         return true;
     }
   }
   for (const auto& [a, b] : self_pairs_) {
     const auto i = std::size_t(a), k = std::size_t(b);
-    if (collides(boxes[i], robot_parts_[i].geometry, poses[i], boxes[k], robot_parts_[k].geometry, poses[k]))
-      return true;
+    if (collides(boxes[i], robot_parts_[i], poses[i], boxes[k], robot_parts_[k], poses[k])) return true;
   }
   return false;
 }

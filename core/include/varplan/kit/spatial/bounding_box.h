@@ -27,6 +27,15 @@ struct Aabb {
  *  distance between anything inside them. */
 double gap(const Aabb& a, const Aabb& b);
 
+/** \brief A lower bound on the Euclidean distance between two oriented boxes, box `a` posed by
+ *  `pose_a` and `b` by `pose_b`: the largest gap between their projections onto the fifteen
+ *  axes of the separating-axis test (each box's face normals and the cross products of their
+ *  edges), 0 when no axis separates them. A projection onto a unit axis never lengthens a
+ *  distance, so any axis's gap bounds it from below; pairs of a rotated link and an obstacle
+ *  whose world boxes overlap are often still kept apart by it. */
+double orientedGap(const Aabb& a, const Eigen::Isometry3d& pose_a, const Aabb& b,
+                   const Eigen::Isometry3d& pose_b);
+
 /** \brief Bounds of a primitive in its own frame (not its body pose); planar shapes
  *  extruded by `thickness` along z. Meshes have no bounds without their vertices. */
 std::optional<Aabb> primitiveBounds(const Shape& shape, double thickness = 0.0);

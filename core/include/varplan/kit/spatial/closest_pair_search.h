@@ -57,16 +57,17 @@ struct PairQueue {
  * and exact() is asked only for what beats it too, so a least distance above ignore_above comes
  * back as some value above it. The result has distance +inf when no pair was visited.
  *
- * `refine(pair)`, when given, is a cheaper lower bound of the padded distance than exact()
- * (of coarser geometry, say): a pair that reaches the front of the queue is first given
- * the larger of its two bounds and queued again, and gets its exact query only if it is
- * still in front, so pairs that the finer bound rules out never get one. `queue` is working
- * memory, cleared first. */
+ * `refine(pair, beat)`, when given, is a cheaper lower bound of the padded distance than exact()
+ * (of oriented boxes or coarser geometry, say), where only a bound below `beat` (what the pair
+ * would have to beat to matter) needs to be sharp: a pair that reaches the front of the queue is
+ * first given the larger of its two bounds and queued again, and gets its exact query only if
+ * it is still in front, so pairs that the finer bound rules out never get one. `queue` is
+ * working memory, cleared first. */
 DistanceResult closestPair(const std::vector<Aabb>& robot_boxes, const std::vector<Aabb>& obstacle_boxes,
                            const std::vector<std::pair<int, int>>& self_pairs, double padding,
                            const std::function<DistanceResult(const CandidatePair&, double best)>& exact,
                            PairQueue& queue, double stop_at = -std::numeric_limits<double>::infinity(),
                            double ignore_above = std::numeric_limits<double>::infinity(),
-                           const std::function<double(const CandidatePair&)>& refine = nullptr);
+                           const std::function<double(const CandidatePair&, double beat)>& refine = nullptr);
 
 }  // namespace varplan
