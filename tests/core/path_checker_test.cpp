@@ -101,6 +101,35 @@ TEST_F(PathCheckerTest, PathKeepsSamplesAboveOneLevelAndProvesAnother) {
   EXPECT_FALSE(checker_->pathKeeps({}, 0.0, 0.0));
 }
 
+TEST_F(PathCheckerTest, PathKeepsFromAnswersAlikeFromAnySegmentAndNamesOneThatFails) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1);
+  int kept = 0, refused = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    Path path;
+    for (int k = 0; k < 4; ++k) path.push_back(Eigen::Vector2d(angle(rng), angle(rng)));
+    const double sampled = 0.5, certified = 0.3;
+    const bool keeps = checker_->pathKeeps(path, sampled, certified);
+    (keeps ? kept : refused) += 1;
+    for (std::size_t first :
+         {PathVerdict::kNone, std::size_t(0), std::size_t(1), std::size_t(2), std::size_t(7)}) {
+      const PathVerdict verdict = checker_->pathKeepsFrom(path, sampled, certified, first);
+      EXPECT_EQ(verdict.keeps, keeps) << "trial " << trial << ", first " << first;
+      if (verdict.keeps) {
+        EXPECT_EQ(verdict.refused_segment, PathVerdict::kNone);
+        continue;
+      }
+      const std::size_t k = verdict.refused_segment;
+      ASSERT_LT(k + 1, path.size()) << "trial " << trial;
+      EXPECT_FALSE(checker_->segmentKeeps(path[k], checker_->distance(path[k]), path[k + 1],
+                                          checker_->distance(path[k + 1]), sampled, certified))
+          << "trial " << trial << ", first " << first << ": segment " << k << " keeps";
+    }
+  }
+  EXPECT_GT(kept, 5);
+  EXPECT_GT(refused, 5);
+}
+
 TEST_F(PathCheckerTest, PathDistanceStopsRefiningAtEnough) {
   const Path path{Eigen::Vector2d(0, deg(100)), Eigen::Vector2d(deg(45), deg(100)),
                   Eigen::Vector2d(deg(90), deg(100))};

@@ -197,7 +197,11 @@ Path VariationalBvp::pathOf(const Eigen::MatrixXd& Z) const {
 
 bool VariationalBvp::admissible(const Eigen::MatrixXd& Z) const {
   if (!settings_.free_iterates) return Z.allFinite();
-  return checker_.pathKeeps(pathOf(Z), clearance_floor_, kCertifiedShareOfFloor * clearance_floor_);
+  const PathVerdict verdict = checker_.pathKeepsFrom(
+      pathOf(Z), clearance_floor_, kCertifiedShareOfFloor * clearance_floor_, refused_segment_);
+  if (!verdict.keeps && verdict.refused_segment != PathVerdict::kNone)
+    refused_segment_ = verdict.refused_segment;
+  return verdict.keeps;
 }
 
 void VariationalBvp::project(Eigen::MatrixXd& Z) const {

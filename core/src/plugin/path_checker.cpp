@@ -1,7 +1,9 @@
 #include "varplan/plugin/path_checker.h"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
+#include <limits>
 #include <queue>
 #include <stdexcept>
 
@@ -234,19 +236,33 @@ bool PathChecker::pathFree(const Path& path, double clearance) const {
 }
 
 bool PathChecker::pathKeeps(const Path& path, double sampled, double certified) const {
-  if (path.empty()) return false;
+  return pathKeepsFrom(path, sampled, certified, PathVerdict::kNone).keeps;
+}
+
+PathVerdict PathChecker::pathKeepsFrom(const Path& path, double sampled, double certified,
+                                       std::size_t first) const {
+  if (path.empty()) return {};
   for (const Configuration& q : path) {
-    if (!robot_.withinLimits(q)) return false;
+    if (!robot_.withinLimits(q)) return {};
   }
-  std::vector<double> distances(path.size());
-  for (std::size_t k = 0; k < path.size(); ++k) {
-    distances[k] = distance(path[k]);
-    if (distances[k] <= sampled) return false;
+  std::vector<double> distances(path.size(), std::numeric_limits<double>::quiet_NaN());
+  auto distanceOf = [&](std::size_t k) {
+    if (std::isnan(distances[k])) distances[k] = distance(path[k]);
+    return distances[k];
+  };
+  const std::size_t last_segment = path.size() >= 2 ? path.size() - 2 : 0;
+  auto segmentKept = [&](std::size_t k) {
+    return segmentKeeps(path[k], distanceOf(k), path[k + 1], distanceOf(k + 1), sampled, certified);
+  };
+  const bool look_first = first != PathVerdict::kNone && first + 1 < path.size();
+  if (look_first && !segmentKept(first)) return {false, first};
+  for (std::size_t k = 0; k < path.size(); ++k) {  // every point before any bisection
+    if (distanceOf(k) <= sampled) return {false, std::min(k, last_segment)};
   }
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    if (!segmentKeeps(path[k], distances[k], path[k + 1], distances[k + 1], sampled, certified)) return false;
+    if (!(look_first && k == first) && !segmentKept(k)) return {false, k};
   }
-  return true;
+  return {true, PathVerdict::kNone};
 }
 
 }  // namespace varplan

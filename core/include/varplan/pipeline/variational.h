@@ -104,6 +104,9 @@ class VariationalBvp final : public BoundaryValueProblem {
   int dof_;
   Eigen::VectorXd inverse_weights_;
   double clearance_floor_;
+  /** Where admissible() last refused an iterate: the relaxation's halved steps lie on one
+   *  line, so the next check looks there first (only its speed depends on this). */
+  mutable std::size_t refused_segment_ = PathVerdict::kNone;
 };
 
 /** \brief What optimizePath() did. */

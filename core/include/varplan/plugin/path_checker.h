@@ -20,6 +20,15 @@ struct ContinuousDistance {
   bool collides() const { return upper_bound <= 0.0; }
 };
 
+/** \brief pathKeepsFrom()'s answer, and where the path failed it. */
+struct PathVerdict {
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  bool keeps = false;
+  /** The segment whose check (or one of whose ends) refused the path; kNone when the path
+   *  keeps, or was refused for its limits or for being empty. */
+  std::size_t refused_segment = kNone;
+};
+
 /** \brief Answers "is q valid", "is this segment free" and "how close does this path come".
  *
  * Continuous checks rest on a Lipschitz bound: along the segment a + t (b - a),
@@ -82,6 +91,11 @@ class PathChecker {
   /** \brief Same with a margin for the proof, as segmentKeeps(): every point within limits,
    *  every distance sampled above `sampled`, the whole path certified above `certified`. */
   bool pathKeeps(const Path& path, double sampled, double certified) const;
+  /** \brief pathKeeps(), checking segment `first` (its ends, then the segment) before the rest
+   *  (kNone: in order), and saying which segment refused. A caller that checks a run of
+   *  nearby paths (the relaxation's halved steps) looks first where the last one failed:
+   *  the answer is the same whatever `first` is, only sooner. */
+  PathVerdict pathKeepsFrom(const Path& path, double sampled, double certified, std::size_t first) const;
 
   static constexpr double kAbsTolerance = 1e-4;  ///< contract: certified within 1e-4 absolute
   static constexpr double kRelTolerance = 1e-3;  ///< ... or 1e-3 relative
