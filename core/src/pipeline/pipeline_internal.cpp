@@ -23,12 +23,17 @@ std::string formatDouble(double value) {
   return out.str();
 }
 
-PathSummary summarise(const Problem& problem, const Scene& scene, const Path& internal, double seconds) {
+PathSummary summariseShape(const Problem& problem, const Scene& scene, const Path& internal, double seconds) {
   PathSummary summary;
   summary.path_length = pathLength(toProblemPath(problem, *scene.robot, internal));
-  summary.min_distance = scene.checker->pathDistance(internal).lower_bound;
   summary.points = internal.size();
   summary.time_s = seconds;
+  return summary;
+}
+
+PathSummary summarise(const Problem& problem, const Scene& scene, const Path& internal, double seconds) {
+  PathSummary summary = summariseShape(problem, scene, internal, seconds);
+  summary.min_distance = scene.checker->pathDistance(internal).lower_bound;
   return summary;
 }
 

@@ -14,6 +14,8 @@ std::string locate(const Problem& problem, const std::string& key);
 std::string formatDouble(double value);
 /** Length (problem units) and certified clearance of a path in internal units. */
 PathSummary summarise(const Problem& problem, const Scene& scene, const Path& internal, double seconds);
+/** The same without the clearance (min_distance left 0), for a caller that computes it later. */
+PathSummary summariseShape(const Problem& problem, const Scene& scene, const Path& internal, double seconds);
 /** The potential's d0 when the problem gives none: the paper's 1 mm (0.1 of its centimetres
  *  for planar robots). */
 double defaultD0(const RobotModel& robot);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 
 #include "pipeline_internal.h"
 #include "varplan/plugin/errors.h"
@@ -92,13 +93,35 @@ bool seedStage(const Problem& problem, const PluginRegistry& registry, const Res
                      (seed.message.empty() ? "" : ": " + seed.message) + ")";
     return false;
   }
-  result.seed = detail::summarise(problem, scene, seed.path, result.seed_time_s);
+  result.seed = detail::summariseShape(problem, scene, seed.path, result.seed_time_s);
   result.seed_path = toProblemPath(problem, *scene.robot, seed.path);
   progress(options, "seed: " + std::to_string(seed.path.size()) + " points, length " +
-                        formatDouble(result.seed->path_length) + ", least distance " +
-                        formatDouble(result.seed->min_distance));
+                        formatDouble(result.seed->path_length));
   seed_path = std::move(seed.path);
   return true;
+}
+
+/** The seed's certified least distance into result.seed; false when the seed is not certified
+ *  free. With `defer` (a shortener runs: no later stage reads that distance, they start from
+ *  the shortened path) the seed is only proved free here, which costs a fraction of its least
+ *  distance to 1e-4 where it runs level along an obstacle, and `later` computes the distance on
+ *  a second thread while the stages run; plan() collects it (resolveSeedDistance). */
+bool certifySeed(const Scene& scene, const Path& seed, bool defer, const PlanOptions& options,
+                 PlanResult& result, std::future<double>& later) {
+  if (defer && scene.checker->pathFree(seed)) {
+    later = std::async(std::launch::async,
+                       [&checker = *scene.checker, seed] { return checker.pathDistance(seed).lower_bound; });
+    return true;
+  }
+  result.seed->min_distance = scene.checker->pathDistance(seed).lower_bound;
+  progress(options, "seed: least distance " + formatDouble(result.seed->min_distance));
+  return result.seed->min_distance > 0.0;
+}
+
+void resolveSeedDistance(const PlanOptions& options, PlanResult& result, std::future<double>& later) {
+  if (!later.valid()) return;
+  result.seed->min_distance = later.get();
+  progress(options, "seed: least distance " + formatDouble(result.seed->min_distance));
 }
 
 bool withinLimits(const RobotModel& robot, const Path& path) {
@@ -182,10 +205,14 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Sc
   Path seed;
   if (!seedStage(problem, registry, resolved, scene, options, result, seed)) return result;
   const bool within_limits = withinLimits(*scene.robot, seed);
+  std::future<double> seed_distance;  // when computed beside the later stages
   // The smooth penalty starts from any guess within the limits, colliding or not.
   if (problem.variational.potential == PotentialKind::Smooth && optimizes(problem) && within_limits) {
+    certifySeed(scene, seed, false, options, result, seed_distance);
     detail::smoothStage(problem, registry, resolved, scene, seed, options, result);
-  } else if (!(result.seed->min_distance > 0.0) || !within_limits) {  // the rest needs a certified seed
+  } else if (!certifySeed(scene, seed, within_limits && problem.plugins.shortener != "none", options, result,
+                          seed_distance) ||
+             !within_limits) {  // the rest needs a certified seed
     result.status = PlanStatus::NoSeed;
     result.message = "seed planner " + problem.plugins.seed + " returned a path that is not certified free";
   } else {
@@ -196,6 +223,7 @@ PlanResult plan(const Problem& problem, const PluginRegistry& registry, const Sc
       throw InputError(locate(problem, error.where()), error.where() + ": " + error.message());
     }
   }
+  resolveSeedDistance(options, result, seed_distance);
   detail::reportClearance(problem, scene, result);
   detail::trajectoryStage(problem, scene, options, result);
   return result;
