@@ -141,8 +141,24 @@ PotentialValue VariationalBvp::potential(double d) const {
   return paperPotential(d, settings_.c1, settings_.c2, settings_.d0);
 }
 
+DistanceResult VariationalBvp::distanceWithGradient(const Configuration& q) const {
+  for (std::size_t i = 0; i < memo_at_.size(); ++i) {
+    if (memo_at_[i] == q) return memo_result_[i];
+  }
+  DistanceResult d = checker_.backend().distance(q, true);
+  if (memo_at_.size() < static_cast<std::size_t>(mesh_.size())) {
+    memo_at_.push_back(q);
+    memo_result_.push_back(d);
+  } else if (!memo_at_.empty()) {
+    memo_at_[memo_next_] = q;
+    memo_result_[memo_next_] = d;
+    memo_next_ = (memo_next_ + 1) % memo_at_.size();
+  }
+  return d;
+}
+
 Eigen::VectorXd VariationalBvp::potentialGradient(const Configuration& q) const {
-  const DistanceResult d = checker_.backend().distance(q, true);
+  const DistanceResult d = distanceWithGradient(q);
   const PotentialValue p = potential(d.distance);
   return p.first * d.gradient;
 }
@@ -158,7 +174,7 @@ Eigen::MatrixXd VariationalBvp::rhsJacobian(const Eigen::VectorXd& z) const {
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(2 * dof_, 2 * dof_);
   G.topRightCorner(dof_, dof_).setIdentity();
   const Configuration q = z.head(dof_);
-  const DistanceResult d = checker_.backend().distance(q, true);
+  const DistanceResult d = distanceWithGradient(q);
   const PotentialValue p = potential(d.distance);
   if (std::abs(p.first) < kNegligibleForce && std::abs(p.second) < kNegligibleForce) return G;
   Eigen::MatrixXd hessian = p.second * d.gradient * d.gradient.transpose();

@@ -104,9 +104,18 @@ class VariationalBvp final : public BoundaryValueProblem {
   int dof_;
   Eigen::VectorXd inverse_weights_;
   double clearance_floor_;
+  /** The distance and its gradient at q, from the memo when asked at these very bits lately. */
+  DistanceResult distanceWithGradient(const Configuration& q) const;
+
   /** Where admissible() last refused an iterate: the relaxation's halved steps lie on one
    *  line, so the next check looks there first (only its speed depends on this). */
   mutable std::size_t refused_segment_ = PathVerdict::kNone;
+  /** The last mesh-size queries of distanceWithGradient (a ring): the Jacobian at an iterate
+   *  asks at the midpoints its residual has just asked at, the same bits. A problem is
+   *  relaxed by one thread, as every solver does. */
+  mutable std::vector<Configuration> memo_at_;
+  mutable std::vector<DistanceResult> memo_result_;
+  mutable std::size_t memo_next_ = 0;
 };
 
 /** \brief What optimizePath() did. */
