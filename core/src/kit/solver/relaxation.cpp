@@ -38,7 +38,10 @@ std::optional<Eigen::MatrixXd> admissibleStep(const BoundaryValueProblem& proble
                                               const Eigen::VectorXd& proposed, BvpResult& result) {
   const Eigen::VectorXd direction = proposed - x;
   auto propose = [&](double f) {
-    Eigen::MatrixXd Z = layout.unpack(x + f * direction, initial);
+    // The full step is the proposal itself, bit for bit: the problem may have evaluated it
+    // already (a solver's line search ends there), and a problem that remembers what it
+    // computed at which bits then computes nothing twice.
+    Eigen::MatrixXd Z = layout.unpack(f == 1.0 ? proposed : Eigen::VectorXd(x + f * direction), initial);
     problem.project(Z);  // bounded steps: never outside the problem's bounds
     return Z;
   };
