@@ -28,8 +28,10 @@ namespace varplan::bullet_backend {
  * from the core's, so they understate by at most that (1e-6 of the cylinder's size). */
 class BulletBackend final : public PartBackend {
  public:
-  /** collision_backend.bullet.coarse_tolerance's default (world units: 1 cm for a robot in metres). */
-  static constexpr double kDefaultCoarseTolerance = 1e-2;
+  /** collision_backend.bullet.coarse_tolerance's default: none. Since the pair search bounds
+   *  pairs by the parts' oriented boxes first, a coarse hull's GJK costs more than it saves
+   *  (docs/spatial.md, "Oriented boxes before the coarse hulls"). */
+  static constexpr double kDefaultCoarseTolerance = 0.0;
 
   BulletBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);
   ~BulletBackend() override;

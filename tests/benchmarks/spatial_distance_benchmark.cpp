@@ -1,7 +1,8 @@
 // Cost of one distance query per 3D backend: the Panda (meshes) in a MotionBenchMaker
 // bookshelf scene (4 boxes, 3 cylinders), at collision-free random configurations. Backend 3
 // is spheres with VAMP's spherized Panda as its sphere file (completed where it leaves a mesh
-// uncovered); backend 4 is bullet without its coarse hulls (coarse_tolerance 0); backend 5 is
+// uncovered); backend 4 is bullet with coarse hulls (coarse_tolerance 0.01, its default until
+// session 17 of wave 2; backend 1 has none, the default now); backend 5 is
 // fcl on the meshes' triangles (mesh_model: triangles; backend 0 models them by their hulls).
 #include <benchmark/benchmark.h>
 
@@ -34,10 +35,11 @@ struct PandaScene {
     with_file.parameters.set("sphere_file",
                              std::string(VARPLAN_SOURCE_DIR "/robots/panda/panda_spherized.urdf"), "");
     backends.push_back(registry.createCollisionBackend("spheres", *robot, world, with_file));
-    CollisionOptions exact_hulls;
-    exact_hulls.parameters = ParameterSet({ParameterSpec{"coarse_tolerance", 0.0, ""}},
-                                          "collision_backend.bullet");  // no coarse hulls
-    backends.push_back(registry.createCollisionBackend("bullet", *robot, world, exact_hulls));
+    CollisionOptions coarse_hulls;
+    coarse_hulls.parameters =
+        ParameterSet({ParameterSpec{"coarse_tolerance", 0.0, ""}}, "collision_backend.bullet");
+    coarse_hulls.parameters.set("coarse_tolerance", 0.01, "");  // coarse hulls, as until session 17
+    backends.push_back(registry.createCollisionBackend("bullet", *robot, world, coarse_hulls));
     CollisionOptions triangles;
     triangles.parameters =
         ParameterSet({ParameterSpec{"mesh_model", std::string(), ""}}, "collision_backend.fcl");
