@@ -128,6 +128,10 @@ TEST_F(PathCheckerTest, PathKeepsFromAnswersAlikeFromAnySegmentAndNamesOneThatFa
   }
   EXPECT_GT(kept, 5);
   EXPECT_GT(refused, 5);
+  // A single point that refuses ends no segment.
+  const PathVerdict lone = checker_->pathKeepsFrom({Eigen::Vector2d(0, deg(100))}, 1e9, 1e9, 0);
+  EXPECT_FALSE(lone.keeps);
+  EXPECT_EQ(lone.refused_segment, PathVerdict::kNone);
 }
 
 TEST_F(PathCheckerTest, PathDistanceStopsRefiningAtEnough) {

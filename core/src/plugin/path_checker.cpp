@@ -250,14 +250,17 @@ PathVerdict PathChecker::pathKeepsFrom(const Path& path, double sampled, double 
     if (std::isnan(distances[k])) distances[k] = distance(path[k]);
     return distances[k];
   };
-  const std::size_t last_segment = path.size() >= 2 ? path.size() - 2 : 0;
+  // A refusing point names a segment it ends; a single point has none.
+  auto segmentEnding = [&](std::size_t k) {
+    return path.size() >= 2 ? std::min(k, path.size() - 2) : PathVerdict::kNone;
+  };
   auto segmentKept = [&](std::size_t k) {
     return segmentKeeps(path[k], distanceOf(k), path[k + 1], distanceOf(k + 1), sampled, certified);
   };
   const bool look_first = first != PathVerdict::kNone && first + 1 < path.size();
   if (look_first && !segmentKept(first)) return {false, first};
   for (std::size_t k = 0; k < path.size(); ++k) {  // every point before any bisection
-    if (distanceOf(k) <= sampled) return {false, std::min(k, last_segment)};
+    if (distanceOf(k) <= sampled) return {false, segmentEnding(k)};
   }
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     if (!(look_first && k == first) && !segmentKept(k)) return {false, k};
