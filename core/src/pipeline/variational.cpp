@@ -142,17 +142,15 @@ PotentialValue VariationalBvp::potential(double d) const {
 }
 
 DistanceResult VariationalBvp::distanceWithGradient(const Configuration& q) const {
-  for (std::size_t i = 0; i < memo_at_.size(); ++i) {
-    if (memo_at_[i] == q) return memo_result_[i];
+  for (const Remembered& entry : memo_) {
+    if (entry.q == q) return entry.result;
   }
   DistanceResult d = checker_.backend().distance(q, true);
-  if (memo_at_.size() < static_cast<std::size_t>(mesh_.size())) {
-    memo_at_.push_back(q);
-    memo_result_.push_back(d);
-  } else if (!memo_at_.empty()) {
-    memo_at_[memo_next_] = q;
-    memo_result_[memo_next_] = d;
-    memo_next_ = (memo_next_ + 1) % memo_at_.size();
+  if (memo_.size() < static_cast<std::size_t>(mesh_.size())) {
+    memo_.push_back({q, d});
+  } else if (!memo_.empty()) {
+    memo_[memo_next_] = {q, d};
+    memo_next_ = (memo_next_ + 1) % memo_.size();
   }
   return d;
 }

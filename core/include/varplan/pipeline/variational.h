@@ -113,8 +113,11 @@ class VariationalBvp final : public BoundaryValueProblem {
   /** The last mesh-size queries of distanceWithGradient (a ring): the Jacobian at an iterate
    *  asks at the midpoints its residual has just asked at, the same bits. A problem is
    *  relaxed by one thread, as every solver does. */
-  mutable std::vector<Configuration> memo_at_;
-  mutable std::vector<DistanceResult> memo_result_;
+  struct Remembered {
+    Configuration q;
+    DistanceResult result;
+  };
+  mutable std::vector<Remembered> memo_;
   mutable std::size_t memo_next_ = 0;
 };
 

@@ -7,15 +7,9 @@
 
 namespace varplan {
 
-namespace {
-
-/** A lower bound of a pair's padded signed distance from its boxes' gap: none when the boxes
- *  overlap, since the parts in them may then overlap by as much as the boxes allow. */
 double boxLowerBound(double box_gap, double padding) {
   return box_gap > 0.0 ? box_gap - padding : -std::numeric_limits<double>::infinity();
 }
-
-}  // namespace
 
 RobotPartIndex::RobotPartIndex(const RobotModel& robot, const std::function<int(const BodyRef&)>& pieces) {
   std::vector<std::vector<int>> parts_of_link(static_cast<std::size_t>(robot.linkCount()));

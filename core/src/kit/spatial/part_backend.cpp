@@ -116,20 +116,12 @@ DistanceResult PartBackend::query(const std::vector<Eigen::Isometry3d>& link_pos
   const bool coarse = hasPairLowerBounds();
   auto lower = [&](const CandidatePair& pair, double beat) {
     const Posed p = posed(pair);
-    const double boxes = orientedLowerBound(p.a, p.pose_a, p.b, p.pose_b, p.pad);
+    const double boxes = boxLowerBound(orientedGap(p.a.box, p.pose_a, p.b.box, p.pose_b), p.pad);
     if (!coarse || boxes >= beat) return boxes;
     return std::max(boxes, pairLowerBound(p.a.geometry, p.pose_a, p.b.geometry, p.pose_b) - p.pad);
   };
   return closestPair(scratch.boxes, obstacle_boxes_, self_pairs_, padding, exact, scratch.queue, stop_at,
                      ignore_above, lower);
-}
-
-double PartBackend::orientedLowerBound(const Placed& a, const Eigen::Isometry3d& pose_a, const Placed& b,
-                                       const Eigen::Isometry3d& pose_b, double padding) {
-  // Apart, the padded distance is at least the gap less the padding; overlapping boxes
-  // bound nothing (the parts in them may overlap by any depth the boxes allow).
-  const double boxes = orientedGap(a.box, pose_a, b.box, pose_b);
-  return boxes > 0.0 ? boxes - padding : -std::numeric_limits<double>::infinity();
 }
 
 DistanceResult PartBackend::doDistance(const std::vector<Eigen::Isometry3d>& link_poses,

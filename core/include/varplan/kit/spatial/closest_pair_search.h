@@ -46,6 +46,11 @@ struct PairQueue {
   std::vector<Entry> entries;
 };
 
+/** \brief A lower bound of a pair's padded signed distance from the gap of boxes around its
+ *  parts (gap(), orientedGap()): none (-inf) when the boxes meet, since the parts in them may
+ *  then overlap by as much as the boxes allow. */
+double boxLowerBound(double box_gap, double padding);
+
 /** \brief Least distance over robot-obstacle and self pairs.
  *
  * `exact(pair, best)` returns the padded signed distance of one pair with its witnesses, or any

@@ -105,9 +105,6 @@ class PartBackend : public CollisionBackend {
     std::vector<Aabb> boxes;  ///< world frame
     PairQueue queue;
   };
-  /** A lower bound of a pair's padded distance from the parts' oriented boxes (orientedGap). */
-  static double orientedLowerBound(const Placed& a, const Eigen::Isometry3d& pose_a, const Placed& b,
-                                   const Eigen::Isometry3d& pose_b, double padding);
   Scratch& poseRobotParts(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const;
   DistanceResult query(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context,
                        double stop_at, double ignore_above) const;
