@@ -74,6 +74,7 @@ add_executable(varplan_tests ${thread_test_sources}
   core/query_context_test.cpp
   core/penetration_depth_test.cpp
   core/oriented_gap_test.cpp
+  core/closest_pair_search_test.cpp
   core/self_pair_tree_test.cpp
   core/planar_geometry_test.cpp
   core/plugin_faults_test.cpp

@@ -25,11 +25,6 @@ double Aabb::maxNorm() const {
   return lo.cwiseAbs().cwiseMax(hi.cwiseAbs()).norm();
 }
 
-double gap(const Aabb& a, const Aabb& b) {
-  const Eigen::Vector3d separation = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
-  return separation.norm();
-}
-
 double orientedGap(const Aabb& a, const Eigen::Isometry3d& pose_a, const Aabb& b,
                    const Eigen::Isometry3d& pose_b) {
   const Eigen::Vector3d half_a = 0.5 * (a.hi - a.lo), half_b = 0.5 * (b.hi - b.lo);

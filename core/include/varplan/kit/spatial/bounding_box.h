@@ -24,8 +24,10 @@ struct Aabb {
 };
 
 /** \brief Euclidean gap between two boxes (0 when they overlap): a lower bound on the
- *  distance between anything inside them. */
-double gap(const Aabb& a, const Aabb& b);
+ *  distance between anything inside them. Inline: the pair search asks it of every pair. */
+inline double gap(const Aabb& a, const Aabb& b) {
+  return (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0).norm();
+}
 
 /** \brief A lower bound on the Euclidean distance between two oriented boxes, box `a` posed by
  *  `pose_a` and `b` by `pose_b`: the largest gap between their projections onto the fifteen

@@ -36,7 +36,13 @@ struct CandidatePair {
   bool self;
 };
 
-/** \brief The pair search's queue, kept by the caller (in a QueryContext) between searches. */
+/** \brief The pair search's queue, kept by the caller (in a QueryContext) between searches.
+ *
+ * Pairs whose bound is below `split` are heaped first; the rest wait in `deferred` and are
+ * heaped only if the search gets that far, which it rarely does: a search stops near the
+ * least distance, and the last search's least distance (`last_best`, a hint: queries come
+ * at nearby configurations) sets the split. Every pair below the split precedes every pair
+ * above it, so pairs are visited in the same order as from one heap of all. */
 struct PairQueue {
   struct Entry {
     double lower;  ///< a lower bound of the pair's padded distance
@@ -44,12 +50,16 @@ struct PairQueue {
     bool refined = false;  ///< lower is refine()'s bound already
   };
   std::vector<Entry> entries;
+  std::vector<Entry> deferred;
+  double last_best = std::numeric_limits<double>::infinity();
 };
 
 /** \brief A lower bound of a pair's padded signed distance from the gap of boxes around its
  *  parts (gap(), orientedGap()): none (-inf) when the boxes meet, since the parts in them may
  *  then overlap by as much as the boxes allow. */
-double boxLowerBound(double box_gap, double padding);
+inline double boxLowerBound(double box_gap, double padding) {
+  return box_gap > 0.0 ? box_gap - padding : -std::numeric_limits<double>::infinity();
+}
 
 /** \brief Least distance over robot-obstacle and self pairs.
  *
