@@ -22,6 +22,8 @@ constexpr double kReachFraction = 0.01;
 constexpr double kSizeFraction = 0.1;
 /** Voxels one cover may use (about 10 bytes each while it is built). */
 constexpr std::size_t kMaxVoxels = std::size_t(1) << 23;
+/** A derived budget too fine for kMaxVoxels grows by this factor until the grid fits. */
+constexpr double kBudgetGrowth = 1.25;
 /** Sides of the prism that replaces a cylinder: it circumscribes the cylinder. */
 constexpr int kCylinderSides = 32;
 
@@ -186,11 +188,21 @@ SphereTree SpheresBackend::coverOf(const SolidShape& shape, const std::vector<Ei
   if (const auto* c = std::get_if<Capsule>(&shape))
     return toSet(coverCapsule(c->radius, c->length, 0.5 * budgetFor(2.0 * c->radius + c->length)));
   const auto [surface, extra] = surfaceOf(shape);  // extra: how far the surface lies outside the shape
-  const double budget = budgetFor(diagonal(surface));
-  SphereTree set = toSet(
-      cachedSurfaceCover(surface.vertices, surface.triangles, budget - extra, kMaxVoxels, cache_, given));
-  set.overestimate += extra;
-  return set;
+  double budget = budgetFor(diagonal(surface));
+  while (true) {
+    try {
+      SphereTree set = toSet(
+          cachedSurfaceCover(surface.vertices, surface.triangles, budget - extra, kMaxVoxels, cache_, given));
+      set.overestimate += extra;
+      return set;
+    } catch (const TooManyVoxels&) {
+      // A derived budget serves any robot: a solid too large for the grid at it (Baxter's
+      // torso) gets the least larger one that fits, stated by approximationOf(). A budget the
+      // problem gave is its own: refused, with the reason.
+      if (!derived_) throw;
+      budget *= kBudgetGrowth;
+    }
+  }
 }
 
 Aabb SpheresBackend::addRobotGeometry(const SolidShape& shape, const BodyRef& owner) {

@@ -18,7 +18,9 @@
 #include "spheres_backend.h"
 #include "support/installed_plugins.h"
 #include "support/mbm_scene.h"
+#include "support/spatial_fixtures.h"
 #include "triangle_geometry.h"
+#include "varplan/plugin/errors.h"
 
 namespace varplan::test {
 namespace {
@@ -323,6 +325,42 @@ TEST(SpheresDistanceProperty, BracketsFclsExactDistancesOnThePandaAndTheUr5) {
             << " colliding; the spheres' largest shortfall " << found.largest_shortfall << " m\n";
   EXPECT_GT(found.separated, 1000);
   EXPECT_GT(found.colliding, 1000);
+}
+
+/** A 3 m slab at the derived budget (1 % of the robot's reach, about 2 cm) needs a grid of
+ *  about 10^8 voxels, over the cap: the derived budget grows until the grid fits, the cover
+ *  still contains the slab, and the overestimate it states is what distances fall short by.
+ *  A budget the problem gives is refused instead, naming the setting. */
+TEST(SpheresBackend, ADerivedBudgetGrowsForASolidTooLargeForTheGridAGivenOneIsRefused) {
+  const auto robot = installedPlugins().createRobotModel(
+      "urdf", probeSource(R"(<geometry><box size="3 3 0.5"/></geometry>)"));
+  World world;
+  world.obstacles.push_back(obstacle(Sphere{0.1}, {1.0, 1.0, 0.25 + 0.5 + 0.1}));  // 0.5 above the top
+  CollisionOptions derived;
+  derived.parameters = ParameterSet({ParameterSpec{"cache", false, ""}}, "collision_backend.spheres");
+  const spheres::SpheresBackend backend(*robot, world, derived);
+  const double overestimate = backend.largestOverestimate();
+  EXPECT_GT(overestimate, 0.01 * 2.0);  // grew past 1 % of the slab's reach
+  EXPECT_LT(overestimate, 0.5);
+  const double distance = backend.distance(Eigen::VectorXd::Zero(1)).distance;
+  EXPECT_LE(distance, 0.5 + 1e-9);
+  EXPECT_GE(distance, 0.5 - overestimate - 1e-9);
+  EXPECT_FALSE(backend.inCollision(Eigen::VectorXd::Zero(1)));
+  std::cout << "a 3 m slab: "
+            << backend.approximationOf(BodyRef{BodyRef::Kind::RobotLink, 1, 0}, Box{{3, 3, 0.5}}) << "\n";
+
+  CollisionOptions given;
+  given.parameters =
+      ParameterSet({ParameterSpec{"max_overestimate", 0.0, ""}, ParameterSpec{"cache", false, ""}},
+                   "collision_backend.spheres");
+  given.parameters.set("max_overestimate", 0.02, "problem.yaml:7");
+  try {
+    const spheres::SpheresBackend refused(*robot, world, given);
+    FAIL() << "a given budget too fine for the grid was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("raise max_overestimate"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("problem.yaml:7"), std::string::npos) << error.what();
+  }
 }
 
 /** 1,001 configurations, the Panda's links modelled by VAMP's spheres completed where they
