@@ -86,6 +86,7 @@ add_executable(varplan_tests ${thread_test_sources}
   plugins/convex_distance_test.cpp
   plugins/distance_property_test.cpp
   plugins/fcl_hull_test.cpp
+  plugins/mesh_cache_test.cpp
   plugins/planar_chain_test.cpp
   plugins/planar_polygon_backend_test.cpp
   plugins/sbl_test.cpp

@@ -3,12 +3,18 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/version.h>
+
 #include <assimp/Importer.hpp>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <tuple>
 
+#include "mesh_cache.h"
 #include "varplan/kit/loading/input_file.h"
 #include "varplan/plugin/errors.h"
 
@@ -57,13 +63,18 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, scale, out);
 }
 
-std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
-  // InputError (exit 2) for every fault of the file, wherever the mesh is referenced (URDF or world).
+/** Refuses what assimp should never be asked to read (InputError, exit 2, for every fault of
+ *  the file, wherever the mesh is referenced: URDF or world). */
+void requireReadable(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
   std::error_code error;  // the overload that cannot throw (a name too long, say)
   if (!std::filesystem::exists(file, error)) throw InputError("", "mesh file not found: " + file.string());
-  detail::requireRegularFile(file, kMaxMeshFileBytes, "mesh file");  // no directory, FIFO or device
+  varplan::detail::requireRegularFile(file, kMaxMeshFileBytes, "mesh file");  // no directory, FIFO or device
   if (!scale.allFinite() || (scale.array() == 0.0).any())
     throw InputError(file.string(), "the mesh scale must be finite and non-zero");
+}
+
+std::shared_ptr<TriangleMesh> readWithAssimp(const std::filesystem::path& file,
+                                             const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
@@ -83,6 +94,19 @@ std::shared_ptr<const TriangleMesh> read(const std::filesystem::path& file, cons
   return mesh;
 }
 
+/** The file's bytes, or empty when it cannot be read (assimp then says why). */
+std::string bytesOf(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return in ? bytes.str() : std::string();
+}
+
+std::uint64_t assimpVersion() {
+  return (std::uint64_t(aiGetVersionMajor()) << 40) | (std::uint64_t(aiGetVersionMinor()) << 20) |
+         std::uint64_t(aiGetVersionRevision());
+}
+
 }  // namespace
 
 std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& file,
@@ -94,8 +118,29 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& file,
   std::lock_guard lock(mutex);
   auto found = cache.find(key);
   if (found != cache.end()) return found->second;
-  auto mesh = read(file, scale);
+  auto mesh = readMesh(file, scale, meshCacheDirectory());
   cache.emplace(key, mesh);
+  return mesh;
+}
+
+std::filesystem::path meshCacheDirectory() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0')
+    return std::filesystem::path(xdg) / "varplan" / "meshes";
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0')
+    return std::filesystem::path(home) / ".cache" / "varplan" / "meshes";
+  return {};
+}
+
+std::shared_ptr<const TriangleMesh> readMesh(const std::filesystem::path& file, const Eigen::Vector3d& scale,
+                                             const std::filesystem::path& directory) {
+  requireReadable(file, scale);
+  const std::string bytes = directory.empty() ? std::string() : bytesOf(file);
+  if (bytes.empty()) return readWithAssimp(file, scale);
+  const detail::MeshKey key = detail::meshKey(bytes, scale, assimpVersion());
+  const std::filesystem::path cached = directory / (key.name + ".mesh");
+  if (auto mesh = detail::readCachedMesh(cached, key.check, kMaxMeshVertices, kMaxMeshTriangles)) return mesh;
+  auto mesh = readWithAssimp(file, scale);
+  detail::writeCachedMesh(cached, key.check, *mesh);
   return mesh;
 }
 

@@ -17,10 +17,25 @@ struct TriangleMesh {
 };
 
 /** \brief Loads an STL, OBJ, DAE (any format assimp reads), node transforms applied,
- *  every vertex scaled per axis. Cached per file and scale for the process.
+ *  every vertex scaled per axis. Cached per file and scale for the process, and between
+ *  processes under meshCacheDirectory() (readMesh()).
  *  Throws std::runtime_error saying why a file cannot be used (missing, unreadable,
  *  no triangles). */
 std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& file,
                                              const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
+/** \brief $XDG_CACHE_HOME/varplan/meshes, else ~/.cache/varplan/meshes; empty when neither
+ *  variable is set. */
+std::filesystem::path meshCacheDirectory();
+
+/** \brief The mesh of loadMesh(), without the process's cache, through the cache in `directory`
+ *  (empty: none). Each plugin and each run would otherwise read it with assimp again, which
+ *  costs more than the rest of loading a robot (a UR5 gripper mesh of 40,000 triangles; every
+ *  OBJ file, for which assimp allocates and clears 16 MB). The key hashes the file's bytes, the
+ *  scale and assimp's version; a mesh read back is bit-identical to assimp's; a cache file that
+ *  does not parse is rewritten; files are written under a temporary name and renamed into
+ *  place, so runs in parallel never read a partial file; failing to write leaves it uncached. */
+std::shared_ptr<const TriangleMesh> readMesh(const std::filesystem::path& file, const Eigen::Vector3d& scale,
+                                             const std::filesystem::path& directory);
 
 }  // namespace varplan::mesh
