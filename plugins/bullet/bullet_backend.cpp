@@ -204,7 +204,10 @@ Aabb BulletBackend::addGeometry(const SolidShape& shape) {
     box = *primitiveBounds(*c);
   } else if (const auto* m = std::get_if<Mesh>(&shape)) {
     const auto loaded = mesh::loadMesh(m->file, m->scale);
-    const std::vector<Eigen::Vector3d> vertices = hullVertices(loaded->vertices);
+    // The hull of a heavy mesh costs more than loading it (the UR5's 40,000-triangle gripper
+    // parts): kept between runs with the mesh.
+    const std::vector<Eigen::Vector3d> vertices =
+        mesh::cachedDerivedPoints("bullet hull vertices 1", loaded->vertices, hullVertices);
     solid.shape = hullShape(loaded->vertices, vertices, box, solid.outset);
     solid.coarse = coarseHull(vertices);
     has_coarse_ = has_coarse_ || solid.coarse != nullptr;

@@ -56,12 +56,14 @@ MeshKey meshKey(const std::string& bytes, const Eigen::Vector3d& scale, std::uin
 }
 
 std::shared_ptr<TriangleMesh> readCachedMesh(const std::filesystem::path& file, std::uint64_t check,
-                                             std::size_t max_vertices, std::size_t max_triangles) {
+                                             std::size_t max_vertices, std::size_t max_triangles,
+                                             bool points) {
   std::ifstream in(file, std::ios::binary);
   Header header{};
   if (!in.read(reinterpret_cast<char*>(&header), sizeof header)) return nullptr;
   if (std::memcmp(header.magic, kMagic, sizeof kMagic) != 0 || header.check != check ||
-      header.vertices > max_vertices || header.triangles > max_triangles || header.triangles == 0)
+      header.vertices > max_vertices || header.triangles > max_triangles ||
+      (points ? header.vertices == 0 || header.triangles != 0 : header.triangles == 0))
     return nullptr;
   std::error_code error;
   const auto size = std::filesystem::file_size(file, error);

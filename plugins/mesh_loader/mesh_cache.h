@@ -21,9 +21,11 @@ struct MeshKey {
 MeshKey meshKey(const std::string& bytes, const Eigen::Vector3d& scale, std::uint64_t reader_version);
 
 /** \brief The mesh in `file` if it parses, carries `check` and holds at most the given counts,
- *  with every index in range and every vertex finite; else null. */
+ *  with every index in range and every vertex finite; else null. A mesh has a triangle; a
+ *  point set (`points`) has a point and no triangle. */
 std::shared_ptr<TriangleMesh> readCachedMesh(const std::filesystem::path& file, std::uint64_t check,
-                                             std::size_t max_vertices, std::size_t max_triangles);
+                                             std::size_t max_vertices, std::size_t max_triangles,
+                                             bool points = false);
 
 /** \brief Writes the mesh to `file` atomically (a temporary name, then a rename); a failure
  *  leaves no file. */

@@ -144,4 +144,20 @@ std::shared_ptr<const TriangleMesh> readMesh(const std::filesystem::path& file, 
   return mesh;
 }
 
+std::vector<Eigen::Vector3d> cachedDerivedPoints(
+    const std::string& what, const std::vector<Eigen::Vector3d>& input,
+    const std::function<std::vector<Eigen::Vector3d>(const std::vector<Eigen::Vector3d>&)>& compute,
+    const std::filesystem::path& directory) {
+  if (directory.empty() || input.empty()) return compute(input);
+  std::string bytes = what + '\0';
+  bytes.append(reinterpret_cast<const char*>(input.data()), input.size() * sizeof(Eigen::Vector3d));
+  const detail::MeshKey key = detail::meshKey(bytes, Eigen::Vector3d::Ones(), 0);
+  const std::filesystem::path cached = directory / (key.name + ".points");
+  if (auto set = detail::readCachedMesh(cached, key.check, kMaxMeshVertices, 0, true)) return set->vertices;
+  TriangleMesh set;
+  set.vertices = compute(input);
+  if (!set.vertices.empty()) detail::writeCachedMesh(cached, key.check, set);
+  return set.vertices;
+}
+
 }  // namespace varplan::mesh

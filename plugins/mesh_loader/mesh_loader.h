@@ -4,7 +4,9 @@
  */
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,5 +39,14 @@ std::filesystem::path meshCacheDirectory();
  *  place, so runs in parallel never read a partial file; failing to write leaves it uncached. */
 std::shared_ptr<const TriangleMesh> readMesh(const std::filesystem::path& file, const Eigen::Vector3d& scale,
                                              const std::filesystem::path& directory);
+
+/** \brief Points a backend derives from a mesh's vertices (its hull's vertices, say), kept
+ *  under meshCacheDirectory() between runs as readMesh() keeps meshes: `compute(input)` when
+ *  not cached. `what` names the derivation and its version; the key hashes it and the input's
+ *  bytes. The result is compute()'s bit for bit. */
+std::vector<Eigen::Vector3d> cachedDerivedPoints(
+    const std::string& what, const std::vector<Eigen::Vector3d>& input,
+    const std::function<std::vector<Eigen::Vector3d>(const std::vector<Eigen::Vector3d>&)>& compute,
+    const std::filesystem::path& directory = meshCacheDirectory());
 
 }  // namespace varplan::mesh

@@ -1,6 +1,6 @@
-// The mesh cache between runs (mesh_loader.h, readMesh()): a mesh read back is bit-identical to
-// assimp's, a cache file that does not parse is rewritten, and a changed mesh file or scale never
-// gets another's entry.
+// The mesh cache between runs (mesh_loader.h, readMesh(), cachedDerivedPoints()): a mesh read
+// back is bit-identical to assimp's and derived points to their computation's, a cache file that
+// does not parse is rewritten, and a changed mesh file, scale or input never gets another's entry.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -80,6 +80,30 @@ TEST(MeshCache, AChangedMeshFileGetsItsOwnEntry) {
                  *second, copy);
   EXPECT_NE(first->vertices.size(), second->vertices.size());
   EXPECT_EQ(entries(directory), 2u);
+}
+
+TEST(MeshCache, DerivedPointsReadBackAreComputesBitForBitAndKeyedByWhatAndInput) {
+  const fs::path directory = freshDirectory("derived");
+  const auto mesh = mesh::readMesh(kRobots / "panda/meshes/collision/link3.obj", Eigen::Vector3d::Ones(), {});
+  int computed = 0;
+  auto every_third = [&computed](const std::vector<Eigen::Vector3d>& input) {
+    ++computed;
+    std::vector<Eigen::Vector3d> out;
+    for (std::size_t i = 0; i < input.size(); i += 3) out.push_back(input[i] / 3.0);  // not exact in binary
+    return out;
+  };
+  const auto direct = every_third(mesh->vertices);
+  for (int run = 0; run < 2; ++run)
+    EXPECT_EQ(mesh::cachedDerivedPoints("thirds 1", mesh->vertices, every_third, directory), direct);
+  EXPECT_EQ(computed, 2);  // once directly, once for the cache; the second run read it back
+  mesh::cachedDerivedPoints("thirds 2", mesh->vertices, every_third, directory);
+  std::vector<Eigen::Vector3d> moved = mesh->vertices;
+  moved[0].x() += 1e-12;
+  mesh::cachedDerivedPoints("thirds 1", moved, every_third, directory);
+  EXPECT_EQ(computed, 4);  // another derivation, another input: computed again
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(directory)) files += entry.path().extension() == ".points";
+  EXPECT_EQ(files, 3u);
 }
 
 }  // namespace
