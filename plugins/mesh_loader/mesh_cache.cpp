@@ -1,12 +1,11 @@
 #include "mesh_cache.h"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <system_error>
+
+#include "cache_file.h"
 
 namespace varplan::mesh::detail {
 namespace {
@@ -91,14 +90,7 @@ std::shared_ptr<TriangleMesh> readCachedMesh(const std::filesystem::path& file, 
 }
 
 void writeCachedMesh(const std::filesystem::path& file, std::uint64_t check, const TriangleMesh& mesh) {
-  static std::atomic<int> serial{0};
-  std::error_code error;
-  std::filesystem::create_directories(file.parent_path(), error);
-  if (error) return;
-  const std::filesystem::path temporary =
-      file.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(serial++);
-  {
-    std::ofstream out(temporary, std::ios::binary);
+  writeFileAtomically(file, [&](std::ostream& out) {
     Header header{};
     std::memcpy(header.magic, kMagic, sizeof kMagic);
     header.check = check;
@@ -109,14 +101,7 @@ void writeCachedMesh(const std::filesystem::path& file, std::uint64_t check, con
               std::streamsize(mesh.vertices.size() * sizeof(Eigen::Vector3d)));
     out.write(reinterpret_cast<const char*>(mesh.triangles.data()),
               std::streamsize(mesh.triangles.size() * sizeof(std::array<int, 3>)));
-    if (!out.flush()) {
-      out.close();
-      std::filesystem::remove(temporary, error);
-      return;
-    }
-  }
-  std::filesystem::rename(temporary, file, error);
-  if (error) std::filesystem::remove(temporary, error);
+  });
 }
 
 }  // namespace varplan::mesh::detail

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "cache_file.h"
 #include "mesh_cache.h"
 #include "varplan/kit/loading/input_file.h"
 #include "varplan/plugin/errors.h"
@@ -124,11 +125,8 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& file,
 }
 
 std::filesystem::path meshCacheDirectory() {
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0')
-    return std::filesystem::path(xdg) / "varplan" / "meshes";
-  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0')
-    return std::filesystem::path(home) / ".cache" / "varplan" / "meshes";
-  return {};
+  const std::filesystem::path root = varplanCacheRoot();
+  return root.empty() ? root : root / "meshes";
 }
 
 std::shared_ptr<const TriangleMesh> readMesh(const std::filesystem::path& file, const Eigen::Vector3d& scale,

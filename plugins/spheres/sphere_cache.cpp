@@ -1,8 +1,5 @@
 #include "sphere_cache.h"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -11,7 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <system_error>
+
+#include "cache_file.h"
 
 namespace varplan::spheres {
 namespace {
@@ -81,14 +79,7 @@ bool readCover(const std::filesystem::path& file, const std::string& check, Sphe
 }
 
 void writeCover(const std::filesystem::path& file, const std::string& check, const SphereCover& cover) {
-  static std::atomic<int> serial{0};
-  std::error_code error;
-  std::filesystem::create_directories(file.parent_path(), error);
-  if (error) return;
-  const std::filesystem::path temporary =
-      file.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(serial++);
-  {
-    std::ofstream out(temporary);
+  mesh::writeFileAtomically(file, [&](std::ostream& out) {
     char number[64];
     auto hex = [&number](double x) {
       std::snprintf(number, sizeof number, "%a", x);
@@ -98,24 +89,14 @@ void writeCover(const std::filesystem::path& file, const std::string& check, con
         << hex(cover.overestimate) << '\n';
     for (const Eigen::Vector4d& s : cover.spheres)
       out << hex(s[0]) << ' ' << hex(s[1]) << ' ' << hex(s[2]) << ' ' << hex(s[3]) << '\n';
-    if (!out.flush()) {
-      out.close();
-      std::filesystem::remove(temporary, error);
-      return;
-    }
-  }
-  std::filesystem::rename(temporary, file, error);
-  if (error) std::filesystem::remove(temporary, error);
+  });
 }
 
 }  // namespace
 
 std::filesystem::path cacheDirectory() {
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0')
-    return std::filesystem::path(xdg) / "varplan" / "spheres";
-  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0')
-    return std::filesystem::path(home) / ".cache" / "varplan" / "spheres";
-  return {};
+  const std::filesystem::path root = mesh::varplanCacheRoot();
+  return root.empty() ? root : root / "spheres";
 }
 
 SphereCover cachedSurfaceCover(const std::vector<Eigen::Vector3d>& vertices,
