@@ -205,9 +205,10 @@ Aabb BulletBackend::addGeometry(const SolidShape& shape) {
   } else if (const auto* m = std::get_if<Mesh>(&shape)) {
     const auto loaded = mesh::loadMesh(m->file, m->scale);
     // The hull of a heavy mesh costs more than loading it (the UR5's 40,000-triangle gripper
-    // parts): kept between runs with the mesh.
+    // parts): kept between runs with the mesh, keyed by the Bullet that computed it.
+    static const std::string derivation = "bullet hull vertices 1, Bullet " + std::to_string(btGetVersion());
     const std::vector<Eigen::Vector3d> vertices =
-        mesh::cachedDerivedPoints("bullet hull vertices 1", loaded->vertices, hullVertices);
+        mesh::cachedDerivedPoints(derivation, loaded->vertices, hullVertices);
     solid.shape = hullShape(loaded->vertices, vertices, box, solid.outset);
     solid.coarse = coarseHull(vertices);
     has_coarse_ = has_coarse_ || solid.coarse != nullptr;
