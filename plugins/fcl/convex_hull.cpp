@@ -110,4 +110,8 @@ std::optional<ConvexHull> convexHull(const std::vector<Eigen::Vector3d>& points)
   return hull;
 }
 
+const char* qhullVersion() {
+  return qh_version;
+}
+
 }  // namespace varplan::fcl_backend

@@ -24,4 +24,7 @@ struct ConvexHull {
  *  one plane or line: a flat mesh has no solid hull). */
 std::optional<ConvexHull> convexHull(const std::vector<Eigen::Vector3d>& points);
 
+/** \brief The version of the qhull that computes convexHull(), for cache keys. */
+const char* qhullVersion();
+
 }  // namespace varplan::fcl_backend

@@ -70,7 +70,15 @@ std::string FclBackend::approximationOf(const BodyRef&, const Shape& shape) cons
 Geometry FclBackend::meshGeometry(const Mesh& mesh, Aabb& box, Coarse& coarse) {
   const auto triangles = mesh::loadMesh(mesh.file, mesh.scale);
   for (const Eigen::Vector3d& v : triangles->vertices) box.extend(v);
-  const std::optional<ConvexHull> hull = convexHull(triangles->vertices);
+  // qhull on a heavy mesh (the UR5's 115,000-vertex sensor) costs a second: kept between runs.
+  static const std::string derivation = std::string("fcl convex hull 1, qhull ") + qhullVersion();
+  const std::optional<mesh::TriangleMesh> hull = mesh::cachedDerivedMesh(
+      derivation, triangles->vertices, [](const std::vector<Eigen::Vector3d>& points) {
+        std::optional<mesh::TriangleMesh> out;
+        if (auto computed = convexHull(points))
+          out = mesh::TriangleMesh{computed->vertices, computed->triangles};
+        return out;
+      });
   if (hull) coarse = coarseHull(hull->vertices);  // holds the mesh either way
   if (hull && hull_meshes_) {
     hulled_files_.insert(meshKey(mesh));

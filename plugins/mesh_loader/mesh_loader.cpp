@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 #include "cache_file.h"
 #include "mesh_cache.h"
@@ -142,20 +143,44 @@ std::shared_ptr<const TriangleMesh> readMesh(const std::filesystem::path& file, 
   return mesh;
 }
 
+namespace {
+
+/** The cache file of a derivation from `input`, and the check kept inside it. */
+std::pair<std::filesystem::path, std::uint64_t> derivedEntry(const std::string& what,
+                                                             const std::vector<Eigen::Vector3d>& input,
+                                                             const std::filesystem::path& directory,
+                                                             const char* extension) {
+  std::string bytes = what + '\0';
+  bytes.append(reinterpret_cast<const char*>(input.data()), input.size() * sizeof(Eigen::Vector3d));
+  const detail::MeshKey key = detail::meshKey(bytes, Eigen::Vector3d::Ones(), 0);
+  return {directory / (key.name + extension), key.check};
+}
+
+}  // namespace
+
 std::vector<Eigen::Vector3d> cachedDerivedPoints(
     const std::string& what, const std::vector<Eigen::Vector3d>& input,
     const std::function<std::vector<Eigen::Vector3d>(const std::vector<Eigen::Vector3d>&)>& compute,
     const std::filesystem::path& directory) {
   if (directory.empty() || input.empty()) return compute(input);
-  std::string bytes = what + '\0';
-  bytes.append(reinterpret_cast<const char*>(input.data()), input.size() * sizeof(Eigen::Vector3d));
-  const detail::MeshKey key = detail::meshKey(bytes, Eigen::Vector3d::Ones(), 0);
-  const std::filesystem::path cached = directory / (key.name + ".points");
-  if (auto set = detail::readCachedMesh(cached, key.check, kMaxMeshVertices, 0, true)) return set->vertices;
+  const auto [file, check] = derivedEntry(what, input, directory, ".points");
+  if (auto set = detail::readCachedMesh(file, check, kMaxMeshVertices, 0, true)) return set->vertices;
   TriangleMesh set;
   set.vertices = compute(input);
-  if (!set.vertices.empty()) detail::writeCachedMesh(cached, key.check, set);
+  if (!set.vertices.empty()) detail::writeCachedMesh(file, check, set);
   return set.vertices;
+}
+
+std::optional<TriangleMesh> cachedDerivedMesh(
+    const std::string& what, const std::vector<Eigen::Vector3d>& input,
+    const std::function<std::optional<TriangleMesh>(const std::vector<Eigen::Vector3d>&)>& compute,
+    const std::filesystem::path& directory) {
+  if (directory.empty() || input.empty()) return compute(input);
+  const auto [file, check] = derivedEntry(what, input, directory, ".derived");
+  if (auto mesh = detail::readCachedMesh(file, check, kMaxMeshVertices, kMaxMeshTriangles)) return *mesh;
+  std::optional<TriangleMesh> mesh = compute(input);
+  if (mesh && !mesh->triangles.empty()) detail::writeCachedMesh(file, check, *mesh);
+  return mesh;
 }
 
 }  // namespace varplan::mesh

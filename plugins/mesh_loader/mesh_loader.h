@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,11 +43,18 @@ std::shared_ptr<const TriangleMesh> readMesh(const std::filesystem::path& file, 
 
 /** \brief Points a backend derives from a mesh's vertices (its hull's vertices, say), kept
  *  under meshCacheDirectory() between runs as readMesh() keeps meshes: `compute(input)` when
- *  not cached. `what` names the derivation and its version; the key hashes it and the input's
- *  bytes. The result is compute()'s bit for bit. */
+ *  not cached. `what` names the derivation and its version (and the library's that computes
+ *  it); the key hashes it and the input's bytes. The result is compute()'s bit for bit. */
 std::vector<Eigen::Vector3d> cachedDerivedPoints(
     const std::string& what, const std::vector<Eigen::Vector3d>& input,
     const std::function<std::vector<Eigen::Vector3d>(const std::vector<Eigen::Vector3d>&)>& compute,
+    const std::filesystem::path& directory = meshCacheDirectory());
+
+/** \brief The same for a mesh derived from the points (a hull's vertices and faces); a
+ *  computation that gives none is not kept. */
+std::optional<TriangleMesh> cachedDerivedMesh(
+    const std::string& what, const std::vector<Eigen::Vector3d>& input,
+    const std::function<std::optional<TriangleMesh>(const std::vector<Eigen::Vector3d>&)>& compute,
     const std::filesystem::path& directory = meshCacheDirectory());
 
 }  // namespace varplan::mesh

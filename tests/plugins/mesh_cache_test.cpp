@@ -1,10 +1,12 @@
-// The mesh cache between runs (mesh_loader.h, readMesh(), cachedDerivedPoints()): a mesh read
-// back is bit-identical to assimp's and derived points to their computation's, a cache file that
-// does not parse is rewritten, and a changed mesh file, scale or input never gets another's entry.
+// The mesh cache between runs (mesh_loader.h: readMesh(), cachedDerivedPoints(),
+// cachedDerivedMesh()): a mesh read back is bit-identical to assimp's, and derived points and
+// meshes to their computation's; a cache file that does not parse is rewritten; a changed mesh
+// file, scale or input never gets another's entry.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "mesh_loader.h"
 
@@ -104,6 +106,33 @@ TEST(MeshCache, DerivedPointsReadBackAreComputesBitForBitAndKeyedByWhatAndInput)
   std::size_t files = 0;
   for (const auto& entry : fs::directory_iterator(directory)) files += entry.path().extension() == ".points";
   EXPECT_EQ(files, 3u);
+}
+
+TEST(MeshCache, ADerivedMeshReadBackIsComputesBitForBitAndNoneIsNotKept) {
+  const fs::path directory = freshDirectory("derived_mesh");
+  const auto mesh = mesh::readMesh(kRobots / "panda/meshes/collision/link5.obj", Eigen::Vector3d::Ones(), {});
+  int computed = 0;
+  auto sevenths = [&computed](const std::vector<Eigen::Vector3d>& input) {
+    ++computed;
+    mesh::TriangleMesh out;
+    for (const Eigen::Vector3d& v : input) out.vertices.push_back(v / 7.0);
+    for (int i = 0; i + 2 < int(input.size()); i += 3) out.triangles.push_back({i, i + 1, i + 2});
+    return std::optional<mesh::TriangleMesh>(out);
+  };
+  const auto direct = sevenths(mesh->vertices);
+  for (int run = 0; run < 2; ++run) {
+    const auto cached = mesh::cachedDerivedMesh("sevenths 1", mesh->vertices, sevenths, directory);
+    ASSERT_TRUE(cached.has_value());
+    expectSameMesh(*direct, *cached, "link5.obj");
+  }
+  EXPECT_EQ(computed, 2);  // directly, then for the cache; read back the second time
+  auto none = [&computed](const std::vector<Eigen::Vector3d>&) {
+    ++computed;
+    return std::optional<mesh::TriangleMesh>();
+  };
+  for (int run = 0; run < 2; ++run)
+    EXPECT_FALSE(mesh::cachedDerivedMesh("none 1", mesh->vertices, none, directory).has_value());
+  EXPECT_EQ(computed, 4);  // nothing to keep: asked again
 }
 
 }  // namespace
