@@ -93,6 +93,7 @@ add_executable(varplan_tests ${thread_test_sources}
   plugins/spheres_backend_test.cpp
   plugins/spatial_backend_test.cpp
   plugins/urdf_model_test.cpp
+  plugins/scanned_hull_test.cpp
   core/variational_test.cpp
   core/push_out_test.cpp
   core/smooth_penalty_test.cpp
@@ -105,6 +106,10 @@ target_compile_definitions(varplan_tests PRIVATE ${test_defs})
 target_link_libraries(varplan_tests PRIVATE
   varplan_planar_chain_model varplan_planar_polygon_backend varplan_sbl_planner varplan_spheres_backend varplan_mesh_loader
   varplan_bullet_backend varplan_fcl_backend varplan_urdf_model varplan_cli GTest::gtest_main)
+# The bullet hull shape's test includes Bullet (double precision, as the plugin builds it).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TEST_BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
+target_link_libraries(varplan_tests PRIVATE PkgConfig::TEST_BULLET64)
 add_dependencies(varplan_tests varplan_plugin_broken_abi varplan_plugin_not_a_plugin varplan_plugin_throwing
   varplan_plugin_faulty_planner  varplan_plugins)
 gtest_discover_tests(varplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${test_cache}")

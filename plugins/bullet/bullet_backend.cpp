@@ -18,6 +18,7 @@
 
 #include "bullet_kept_hull.h"
 #include "mesh_loader.h"
+#include "scanned_hull_shape.h"
 
 namespace varplan::bullet_backend {
 namespace {
@@ -83,9 +84,9 @@ std::unique_ptr<btConvexHullShape> hullShape(const std::vector<Eigen::Vector3d>&
                                              const std::vector<Eigen::Vector3d>& vertices, Aabb& box,
                                              double& margin) {
   for (const Eigen::Vector3d& p : points) box.extend(p);
-  auto shape = std::make_unique<btConvexHullShape>();
-  for (const Eigen::Vector3d& v : vertices) shape->addPoint(toBullet(v), false);
-  shape->recalcLocalAabb();
+  std::vector<btVector3> corners;
+  for (const Eigen::Vector3d& v : vertices) corners.push_back(toBullet(v));
+  auto shape = std::make_unique<ScannedHullShape>(corners);
   margin = kHullMarginFraction * std::max((box.hi - box.lo).minCoeff(), 1e-9);
   shape->setMargin(margin);
   return shape;
