@@ -93,7 +93,7 @@ add_executable(varplan_tests ${thread_test_sources}
   plugins/spheres_backend_test.cpp
   plugins/spatial_backend_test.cpp
   plugins/urdf_model_test.cpp
-  plugins/scanned_hull_test.cpp
+  plugins/bullet_hull_shape_test.cpp
   core/variational_test.cpp
   core/push_out_test.cpp
   core/smooth_penalty_test.cpp

@@ -17,8 +17,8 @@
 #include <optional>
 
 #include "bullet_kept_hull.h"
+#include "hull_shape.h"
 #include "mesh_loader.h"
-#include "scanned_hull_shape.h"
 
 namespace varplan::bullet_backend {
 namespace {
@@ -86,7 +86,7 @@ std::unique_ptr<btConvexHullShape> hullShape(const std::vector<Eigen::Vector3d>&
   for (const Eigen::Vector3d& p : points) box.extend(p);
   std::vector<btVector3> corners;
   for (const Eigen::Vector3d& v : vertices) corners.push_back(toBullet(v));
-  auto shape = std::make_unique<ScannedHullShape>(corners);
+  auto shape = std::make_unique<HullShape>(corners);
   margin = kHullMarginFraction * std::max((box.hi - box.lo).minCoeff(), 1e-9);
   shape->setMargin(margin);
   return shape;
@@ -101,6 +101,9 @@ std::unique_ptr<btConvexHullShape> hull(const std::vector<Eigen::Vector3d>& poin
 Eigen::Vector3d support(const btConvexShape& shape, const btTransform& pose,
                         const Eigen::Vector3d& direction) {
   const btVector3 local = pose.getBasis().transpose() * toBullet(direction);
+  // A lower bound needs the farthest vertex itself: a hull's scan, not GJK's climb.
+  if (shape.getShapeType() == CUSTOM_CONVEX_SHAPE_TYPE)
+    return toEigen(pose * static_cast<const HullShape&>(shape).scannedSupport(local));
   return toEigen(pose * shape.localGetSupportingVertexWithoutMargin(local));
 }
 
