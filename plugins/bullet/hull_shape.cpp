@@ -3,6 +3,7 @@
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -15,6 +16,9 @@ namespace {
 
 // Below this many vertices the scan is as quick as a climb.
 constexpr std::size_t kClimbFrom = 48;
+// The climb starts from the extreme vertex along the centre of the direction's cell on a cube
+// map of kCells by kCells cells a face: a step or two from the answer.
+constexpr int kCells = 8;
 // Directions along which a new graph's climb must reach the scan's largest dot product,
 // and how near (relative to the hull's size). Bullet's hull computer quantises the points,
 // so the graph is that of a polytope within about 1e-5 m of the hull: measured on the Panda's
@@ -41,7 +45,33 @@ struct LaneBest {
 };
 #endif
 
+/** The bin of t in [-1, 1] among kCells. */
+int binOf(double t) {
+  return std::clamp(int((t + 1.0) * 0.5 * kCells), 0, kCells - 1);
+}
+
+/** The direction through the centre of a cell of the cube map. */
+btVector3 cellCentre(int cell) {
+  const int face = cell / (kCells * kCells), u = cell / kCells % kCells, v = cell % kCells;
+  btVector3 d;
+  const int axis = face / 2;
+  d[axis] = face % 2 == 0 ? 1.0 : -1.0;
+  d[(axis + 1) % 3] = -1.0 + (u + 0.5) * 2.0 / kCells;
+  d[(axis + 2) % 3] = -1.0 + (v + 0.5) * 2.0 / kCells;
+  return d;
+}
+
 }  // namespace
+
+/** The cell of the cube map that direction d passes through (0 for a zero or non-finite d). */
+int HullShape::cellOf(const btVector3& d) {
+  const double ax = std::abs(d.x()), ay = std::abs(d.y()), az = std::abs(d.z());
+  const int axis = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
+  const double m = std::abs(d[axis]);
+  if (!(m > 0.0) || !std::isfinite(ax + ay + az)) return 0;
+  const int face = 2 * axis + (d[axis] < 0.0 ? 1 : 0);
+  return (face * kCells + binOf(d[(axis + 1) % 3] / m)) * kCells + binOf(d[(axis + 2) % 3] / m);
+}
 
 HullShape::HullShape(const std::vector<btVector3>& points) {
   for (const btVector3& p : points) {
@@ -69,9 +99,8 @@ void HullShape::buildGraph(const std::vector<btVector3>& points) {
     neighbors_.insert(neighbors_.end(), list.begin(), list.end());
     first_neighbor_.push_back(int(neighbors_.size()));
   }
-  for (const btVector3& axis : {btVector3(1, 0, 0), btVector3(0, 1, 0), btVector3(0, 0, 1)}) {
-    for (const double sign : {1.0, -1.0}) starts_.push_back(graphExtreme(sign * axis));
-  }
+  for (int cell = 0; cell < 6 * kCells * kCells; ++cell)
+    start_of_cell_.push_back(graphExtreme(cellCentre(cell)));
   auto extent = [](const std::vector<double>& c) {
     const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
     return *hi - *lo;
@@ -108,12 +137,8 @@ bool HullShape::climbAgreesWithScan(double size) const {
 
 int HullShape::climbIndex(const btVector3& d) const {
   if (!climbs()) return supportIndex(d);
-  int at = starts_[0];
+  int at = start_of_cell_[std::size_t(cellOf(d))];
   double best = dot(at, d);
-  for (const int start : starts_) {
-    const double value = dot(start, d);
-    if (value > best) best = value, at = start;
-  }
   for (int from = -1; from != at;) {  // to a neighbour of larger dot product while there is one
     from = at;
     const int end = first_neighbor_[std::size_t(from) + 1];

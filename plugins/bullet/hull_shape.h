@@ -12,9 +12,9 @@ namespace varplan::bullet_backend {
  *
  *  GJK's (localGetSupportingVertexWithoutMargin, reached from GJK's non-virtual dispatch
  *  because the shape is registered as CUSTOM_CONVEX_SHAPE_TYPE): on a hull of many vertices,
- *  a climb along the hull's edges from the best of a few precomputed extreme vertices, since a
+ *  a climb along the hull's edges from a precomputed extreme vertex near the direction, since a
  *  linear function's only local maxima on a convex polytope's vertex graph are its maxima. A
- *  Panda link's hull has 100 to 250 vertices; the climb reads 25 to 35. GJK then gives
+ *  Panda link's hull has 100 to 250 vertices; the climb reads a dozen or so. GJK then gives
  *  distances between points of the hull, upper bounds whatever the support.
  *
  *  The certified one (scannedSupport): every vertex read, the first of the largest dot
@@ -40,6 +40,7 @@ class HullShape final : public btConvexHullShape {
 
  private:
   void buildGraph(const std::vector<btVector3>& points);
+  static int cellOf(const btVector3& direction);
   int graphExtreme(const btVector3& direction) const;
   bool climbAgreesWithScan(double size) const;
   double dot(int i, const btVector3& d) const {
@@ -50,7 +51,9 @@ class HullShape final : public btConvexHullShape {
   /** The hull's edges as neighbour lists: vertex i's are neighbors_[first_neighbor_[i] ..
    *  first_neighbor_[i + 1]); empty when GJK scans. */
   std::vector<int> first_neighbor_, neighbors_;
-  std::vector<int> starts_;  ///< the scan's vertex along each of a few fixed directions
+  /** Where the climb starts, by the cell of a cube map the direction passes through: the
+   *  graph's extreme vertex along the cell's centre. */
+  std::vector<int> start_of_cell_;
 };
 
 }  // namespace varplan::bullet_backend
