@@ -45,9 +45,10 @@ struct LaneBest {
 };
 #endif
 
-/** The bin of t in [-1, 1] among kCells. */
+/** The bin of t in [-1, 1] among kCells (the first for NaN). */
 int binOf(double t) {
-  return std::clamp(int((t + 1.0) * 0.5 * kCells), 0, kCells - 1);
+  const double at = (t + 1.0) * (0.5 * kCells);
+  return at >= 1.0 ? (at < kCells ? int(at) : kCells - 1) : 0;
 }
 
 /** The direction through the centre of a cell of the cube map. */
@@ -63,14 +64,15 @@ btVector3 cellCentre(int cell) {
 
 }  // namespace
 
-/** The cell of the cube map that direction d passes through (0 for a zero or non-finite d). */
+/** The cell of the cube map that direction d passes through (0 for a zero d). */
 int HullShape::cellOf(const btVector3& d) {
   const double ax = std::abs(d.x()), ay = std::abs(d.y()), az = std::abs(d.z());
   const int axis = ax >= ay && ax >= az ? 0 : (ay >= az ? 1 : 2);
   const double m = std::abs(d[axis]);
-  if (!(m > 0.0) || !std::isfinite(ax + ay + az)) return 0;
+  if (!(m > 0.0)) return 0;
+  const double inverse = 1.0 / m;
   const int face = 2 * axis + (d[axis] < 0.0 ? 1 : 0);
-  return (face * kCells + binOf(d[(axis + 1) % 3] / m)) * kCells + binOf(d[(axis + 2) % 3] / m);
+  return (face * kCells + binOf(d[(axis + 1) % 3] * inverse)) * kCells + binOf(d[(axis + 2) % 3] * inverse);
 }
 
 HullShape::HullShape(const std::vector<btVector3>& points) {
