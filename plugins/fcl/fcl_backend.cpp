@@ -133,6 +133,10 @@ Aabb FclBackend::addGeometry(const SolidShape& shape) {
 
 namespace {
 
+// How far below FCL's distance the gap along its witnesses' direction may lie before core's
+// GJK is asked too: relative to the distance.
+constexpr double kGjkSlack = 0.01;
+
 /** An FCL convex shape posed in the world as core's GJK/EPA takes it: spheres and capsules
  *  as their centre point and axis segment with the radius. */
 ConvexSolid convexSolid(const fcl::CollisionGeometryd* geometry, const Eigen::Isometry3d& pose) {
@@ -202,6 +206,23 @@ double gapAlong(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_
   return normal.dot(low_a - high_b);
 }
 
+/** FCL's GJK stops short on some hull pairs, with witnesses whose direction is far from the
+ *  normal: a UR5 wrist's hull against a shelf read 0.0131 m with a gap of -0.00025 along it,
+ *  where bullet measures 0.00965 (tests/plugins/fcl_hull_test.cpp). Core's GJK for a second
+ *  opinion; the larger of the two lower bounds is kept, with its witnesses. */
+void takeCoreGjkIfBetter(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_a,
+                         const fcl::CollisionGeometryd* b, const Eigen::Isometry3d& pose_b,
+                         PairDistance& out) {
+  const std::optional<Separation> core = convexSeparation(convexSolid(a, pose_a), convexSolid(b, pose_b));
+  if (!core) return;
+  const double lower = std::min(core->distance, gapAlong(a, pose_a, b, pose_b, core->normal));
+  if (!(lower > out.distance)) return;
+  out.distance = lower;
+  out.point_a = core->point_a;
+  out.point_b = core->point_b;
+  out.normal = core->normal;
+}
+
 /** The distance of two FCL geometries that are apart, or nothing where they touch or
  *  overlap; `triangles`: either is a triangle BVH. */
 std::optional<PairDistance> separation(const fcl::CollisionGeometryd* a, const Eigen::Isometry3d& pose_a,
@@ -229,8 +250,11 @@ std::optional<PairDistance> separation(const fcl::CollisionGeometryd* a, const E
   }
   const Eigen::Vector3d gap = out.point_a - out.point_b;
   if (gap.norm() > 0.0) out.normal = gap.normalized();
-  if (!triangles && gap.norm() > 0.0)
+  if (!triangles && gap.norm() > 0.0) {
     out.distance = std::min(out.distance, gapAlong(a, pose_a, b, pose_b, out.normal));
+    if (result.min_distance - out.distance > kGjkSlack * result.min_distance)
+      takeCoreGjkIfBetter(a, pose_a, b, pose_b, out);
+  }
   return out;
 }
 

@@ -1,7 +1,9 @@
 // Core's GJK + EPA penetration depth against known answers: two rotated boxes against the
 // separating-axis test over their 15 axes (the exact depth of two boxes), a sphere inside a
 // box and two spheres against hand-computed depths, capsules whose axes are apart, solids
-// that do not meet; the witnesses always lie a depth apart along the normal.
+// that do not meet; the witnesses always lie a depth apart along the normal. convexSeparation
+// against the hand-computed distance of a ball to a rotated box (its centre to the nearest
+// point of the box, less the radius), with witnesses on both surfaces; nothing where they meet.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -163,6 +165,34 @@ TEST(PenetrationDepth, IsNothingForSolidsApartAndTheSameBitsEveryTime) {
     EXPECT_EQ(again->point_a, first->point_a);
     EXPECT_FALSE(churn.empty());
   }
+}
+
+TEST(ConvexSeparation, OfABallAndARotatedBoxIsItsCentresDistanceLessTheRadius) {
+  std::mt19937 rng(13);
+  int apart = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Box box{randomPose(rng, 0.2), {0.1, 0.05, 0.2}};
+    const Eigen::Vector3d centre = randomPose(rng, 0.5).translation();
+    const double radius = 0.03;
+    const ConvexSolid ball{[centre](const Eigen::Vector3d&) { return centre; }, radius};
+    const Eigen::Vector3d local = box.pose.inverse() * centre;
+    const Eigen::Vector3d nearest = box.pose * local.cwiseMax(-box.half).cwiseMin(box.half);
+    const double exact = (centre - nearest).norm() - radius;
+    const std::optional<Separation> s = convexSeparation(ball, box.solid());
+    if (exact <= 1e-9) {
+      EXPECT_FALSE(s) << trial;
+      continue;
+    }
+    ++apart;
+    ASSERT_TRUE(s) << trial;
+    EXPECT_NEAR(s->distance, exact, 1e-9) << trial;
+    EXPECT_LT((s->point_b - nearest).norm(), 1e-6) << trial;  // on the box, nearest the ball
+    EXPECT_NEAR((s->point_a - centre).norm(), radius, 1e-9) << trial;
+    EXPECT_NEAR((s->point_a - s->point_b).norm(), s->distance, 1e-9) << trial;
+    EXPECT_NEAR(s->normal.norm(), 1.0, 1e-12);
+    EXPECT_GT(s->normal.dot(centre - nearest), 0.0);  // from the box to the ball
+  }
+  EXPECT_GT(apart, 100);
 }
 
 }  // namespace

@@ -131,6 +131,27 @@ TEST(FclMeshHulls, NeverReportMoreDistanceNorMissACollisionOfTheTriangles) {
   expectHullsConservative("ur5", {"table_pick_ur5", "bookshelf_tall_ur5"}, 150);
 }
 
+/** A configuration on a planned path of MotionBenchMaker's bookshelf_tall_ur5 0002 where FCL's
+ *  GJK stopped short between wrist_2_link's hull and the shelf's top: it read 0.0131 m with
+ *  witnesses along whose direction the gap was -0.00025, so the query said "collides" between
+ *  neighbours at 9 mm and the audit refused a path bullet certified. Core's GJK, asked when the
+ *  gap lies more than 1 % below FCL's distance, measures what bullet's hulls measure. */
+TEST(FclMeshHulls, AskCoreGjkWhereFclsStopsShortOfTheUr5WristAndTheShelf) {
+  const MbmScene scene = loadMbmScene(installedPlugins(), "ur5", "bookshelf_tall_ur5", "0002");
+  const auto hulls = installedPlugins().createCollisionBackend("fcl", *scene.robot, scene.world, {});
+  const auto triangles =
+      installedPlugins().createCollisionBackend("fcl", *scene.robot, scene.world, fclOnTriangles());
+  const auto bullet = installedPlugins().createCollisionBackend("bullet", *scene.robot, scene.world, {});
+  Eigen::VectorXd q(6);
+  q << -1.6179798561637437, -1.4405039221426934, 0.9866323021406788, -0.6125934190913207,
+      -0.32398742562839156, -1.301813676503817;
+  const DistanceResult fcl = hulls->distance(q);
+  EXPECT_NEAR(fcl.distance, 0.00965, 1e-4) << hulls->describe(fcl);
+  EXPECT_NEAR(fcl.distance, bullet->distance(q).distance, 1e-6) << bullet->describe(bullet->distance(q));
+  EXPECT_LE(fcl.distance, triangles->distance(q).distance + 1e-9);
+  EXPECT_FALSE(hulls->inCollision(q));
+}
+
 CollisionOptions fclOptions(const std::string& mesh_model, double coarse_tolerance) {
   CollisionOptions options;
   options.parameters = ParameterSet(

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 namespace varplan {
@@ -377,6 +378,20 @@ std::optional<Penetration> corePenetration(const MinkowskiDifference& difference
 }
 
 }  // namespace
+
+std::optional<Separation> convexSeparation(const ConvexSolid& a, const ConvexSolid& b) {
+  const MinkowskiDifference difference(a.core, b.core);
+  const GjkOutcome found = gjk(difference);
+  const double gap = found.nearest.norm();
+  if (found.inside || gap <= 1e-9 * found.scale || gap <= a.radius + b.radius) return std::nullopt;
+  Separation out;
+  std::tie(out.point_a, out.point_b) = witnesses(found.simplex);
+  out.normal = found.nearest / gap;
+  out.point_a -= a.radius * out.normal;
+  out.point_b += b.radius * out.normal;
+  out.distance = gap - a.radius - b.radius;
+  return out;
+}
 
 std::optional<Penetration> penetration(const ConvexSolid& a, const ConvexSolid& b, double tolerance,
                                        int max_iterations) {

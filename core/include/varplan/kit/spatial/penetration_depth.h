@@ -32,6 +32,19 @@ struct Penetration {
   Eigen::Vector3d point_b = Eigen::Vector3d::Zero();
 };
 
+/** \brief The nearest points of two convex solids that are apart. */
+struct Separation {
+  double distance = 0.0;  ///< > 0
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero(), point_b = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  ///< from b to a, unit
+};
+
+/** \brief The separation of convex solids a and b by the same GJK penetration() starts with
+ *  (from the x axis, converged to 1e-14 of the squared distance), or nothing where they touch
+ *  or overlap. A second opinion for a library GJK that stops short: its distance is an upper
+ *  bound, the gap between the supports along its normal a lower one. */
+std::optional<Separation> convexSeparation(const ConvexSolid& a, const ConvexSolid& b);
+
 /** \brief The penetration of convex solids a and b, or nothing where GJK finds them apart.
  *  Cores whose difference is flat (two segments in one plane, two points) and holds the
  *  origin have no depth of their own: the radii give it, out of the flat.
