@@ -2,13 +2,12 @@
 # The report of docs/spheres.md: every staged MotionBenchMaker Panda and UR5 problem, one
 # `varplan bench` run a robot (1 seed, the defaults) of issue 14's four pipelines: the default
 # pipeline with spheres, with bullet and with fcl (its default model, the meshes' hulls), and
-# ompl:RRTConnect+simplifyMax with spheres; every path audited by fcl (the bench's dense check
-# of the returned path):
-# - Panda: on the true meshes (mesh_model: triangles, set for the whole run, so default+fcl
-#   names the hulls again for its planning);
-# - UR5: on the meshes' hulls (a triangle audit of a UR5 path takes minutes: its gripper meshes
-#   have 78,000 and 115,000 vertices). A hull holds its mesh, so a path free for the hulls is
-#   free for the meshes; default+fcl is then audited on the model it planned on.
+# ompl:RRTConnect+simplifyMax with spheres; every path audited by fcl on the true meshes
+# (mesh_model: triangles, set for the whole run, so default+fcl names fcl's hulls again for
+# its planning; the bench's dense check of the returned path). Not on fcl's hulls: a hull
+# reaches beyond its mesh (up to 1.5 cm on the UR5's), so a spheres path that is free for the
+# meshes can touch a hull (UR5 bookshelf_small 0002: -0.0008 m on the hulls, 0.0059 on the
+# triangles).
 # Usage: bash tools/spheres-benchmark.sh [OUT] (build/spheres-report)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,12 +23,11 @@ $varplan check "${ur5[0]}" --set plugins.collision=spheres > /dev/null || true
 pipelines=(--pipeline "default+spheres=plugins.collision=spheres" --pipeline "default+bullet=plugins.collision=bullet"
   --pipeline "default+fcl=plugins.collision=fcl;collision_backend.fcl.mesh_model=convex_hull"
   --pipeline "ompl:RRTConnect+simplifyMax+spheres=$omplmax;plugins.collision=spheres")
-$varplan bench "${panda[@]}" --seeds 1 --quiet --audit-backend fcl --set collision_backend.fcl.mesh_model=triangles \
-  "${pipelines[@]}" --rows "$out/panda_rows.jsonl" --summary "$out/panda_summary.md" > /dev/null
-$varplan bench "${ur5[@]}" --seeds 1 --quiet --audit-backend fcl --set collision_backend.fcl.mesh_model=convex_hull \
-  "${pipelines[@]}" --rows "$out/ur5_rows.jsonl" --summary "$out/ur5_summary.md" > /dev/null
-echo "## MotionBenchMaker Panda (staged problems), audited by fcl on the meshes' triangles"
-/usr/bin/python3 tools/spheres-report.py "$out/panda_rows.jsonl"
-echo
-echo "## MotionBenchMaker UR5 (staged problems), audited by fcl on the meshes' hulls"
-/usr/bin/python3 tools/spheres-report.py "$out/ur5_rows.jsonl"
+for robot in panda ur5; do
+  declare -n problems=$robot
+  $varplan bench "${problems[@]}" --seeds 1 --quiet --audit-backend fcl --set collision_backend.fcl.mesh_model=triangles \
+    "${pipelines[@]}" --rows "$out/${robot}_rows.jsonl" --summary "$out/${robot}_summary.md" > /dev/null
+  echo "## MotionBenchMaker $robot (staged problems), audited by fcl on the meshes' triangles"
+  /usr/bin/python3 tools/spheres-report.py "$out/${robot}_rows.jsonl"
+  echo
+done

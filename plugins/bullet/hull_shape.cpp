@@ -21,16 +21,11 @@ constexpr std::size_t kClimbFrom = 48;
 constexpr int kCells = 8;
 // Directions along which a new graph's climb must reach the scan's largest dot product,
 // and how near (relative to the hull's size). Bullet's hull computer quantises the points,
-// so the graph is that of a polytope within about 1e-5 m of the hull: measured on the Panda's
-// links, a climb along 100,000 random directions stops below the largest dot product once
-// (link6, by 3.8e-8 m).
+// so the graph is that of a polytope within about 1e-5 m of the hull: on the Panda's links a
+// climb along 100,000 random directions stops at most 6.8e-11 m short (link6; the HullShape
+// tests print it).
 constexpr int kGraphChecks = 64;
 constexpr double kClimbSlack = 1e-6;
-
-/** The dot product in btVector3::dot's order of operations, so the same bits. */
-inline double dotAt(double x, double y, double z, const btVector3& d) {
-  return x * d.x() + y * d.y() + z * d.z();
-}
 
 #if defined(__SSE2__)
 /** Two SSE2 lanes of a scan: each holds the first largest dot product of its indices. */
@@ -138,13 +133,28 @@ bool HullShape::climbAgreesWithScan(double size) const {
 }
 
 int HullShape::climbIndex(const btVector3& d) const {
-  if (!climbs()) return supportIndex(d);
+  return climb(d, nullptr);
+}
+
+int HullShape::climbReads(const btVector3& d) const {
+  int reads = 0;
+  climb(d, &reads);
+  return reads;
+}
+
+int HullShape::climb(const btVector3& d, int* reads) const {
+  if (!climbs()) {
+    if (reads) *reads = int(x_.size());
+    return supportIndex(d);
+  }
   int at = start_of_cell_[std::size_t(cellOf(d))];
   double best = dot(at, d);
+  if (reads) *reads = 1;
   for (int from = -1; from != at;) {  // to a neighbour of larger dot product while there is one
     from = at;
-    const int end = first_neighbor_[std::size_t(from) + 1];
-    for (int j = first_neighbor_[std::size_t(from)]; j < end; ++j) {
+    const int begin = first_neighbor_[std::size_t(from)], end = first_neighbor_[std::size_t(from) + 1];
+    if (reads) *reads += end - begin;
+    for (int j = begin; j < end; ++j) {
       const int next = neighbors_[std::size_t(j)];
       const double value = dot(next, d);
       if (value > best) best = value, at = next;
@@ -186,9 +196,9 @@ int HullShape::supportIndex(const btVector3& d) const {
   }
 #endif
   for (; i < n; ++i) {  // the rest (or all, without SSE2): later indices win only if larger
-    const double dot = dotAt(x_[std::size_t(i)], y_[std::size_t(i)], z_[std::size_t(i)], d);
-    if (dot > best) {
-      best = dot;
+    const double value = dot(i, d);
+    if (value > best) {
+      best = value;
       best_index = i;
     }
   }

@@ -14,7 +14,8 @@ namespace varplan::bullet_backend {
  *  because the shape is registered as CUSTOM_CONVEX_SHAPE_TYPE): on a hull of many vertices,
  *  a climb along the hull's edges from a precomputed extreme vertex near the direction, since a
  *  linear function's only local maxima on a convex polytope's vertex graph are its maxima. A
- *  Panda link's hull has 100 to 250 vertices; the climb reads a dozen or so. GJK then gives
+ *  Panda link's hull has 100 to 250 vertices; the climb reads 7 to 12 of them (means over
+ *  random directions, printed by the HullShape tests). GJK then gives
  *  distances between points of the hull, upper bounds whatever the support.
  *
  *  The certified one (scannedSupport): every vertex read, the first of the largest dot
@@ -35,14 +36,18 @@ class HullShape final : public btConvexHullShape {
    *  size: the graph is Bullet's hull computer's, of quantised points), found by the climb
    *  where the shape has a vertex graph, by supportIndex() where it has none. */
   int climbIndex(const btVector3& direction) const;
+  /** How many vertices climbIndex(direction) reads (every one where it scans). */
+  int climbReads(const btVector3& direction) const;
   /** Whether GJK's support climbs (a hull of enough vertices whose graph passed its check). */
   bool climbs() const { return !first_neighbor_.empty(); }
 
  private:
   void buildGraph(const std::vector<btVector3>& points);
   static int cellOf(const btVector3& direction);
+  int climb(const btVector3& direction, int* reads) const;
   int graphExtreme(const btVector3& direction) const;
   bool climbAgreesWithScan(double size) const;
+  /** In btVector3::dot's order of operations: the same bits as Bullet's scan. */
   double dot(int i, const btVector3& d) const {
     return x_[std::size_t(i)] * d.x() + y_[std::size_t(i)] * d.y() + z_[std::size_t(i)] * d.z();
   }

@@ -4,7 +4,9 @@
 // same largest dot product on every Panda link mesh; GJK's non-virtual dispatch reaches it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <random>
 #include <string>
 
@@ -52,12 +54,19 @@ TEST(HullShape, ClimbReachesTheLargestDotProductOnEveryPandaLink) {
     const std::vector<btVector3> points = meshPoints(name);
     const HullShape shape(points);
     ASSERT_TRUE(shape.climbs()) << name << ": " << points.size() << " points";
-    for (int k = 0; k < 10000; ++k) {
-      const btVector3 d = randomDirection(rng);
-      const btVector3 climbed = points[std::size_t(shape.climbIndex(d))];
-      ASSERT_EQ(climbed.dot(d), points[std::size_t(shape.supportIndex(d))].dot(d))
-          << name << ", direction " << k;
+    constexpr int kDirections = 100000;
+    double worst = 0.0;
+    long reads = 0;
+    for (int k = 0; k < kDirections; ++k) {
+      const btVector3 d = randomDirection(rng).normalized();
+      const double shortfall =
+          points[std::size_t(shape.supportIndex(d))].dot(d) - points[std::size_t(shape.climbIndex(d))].dot(d);
+      worst = std::max(worst, shortfall);
+      reads += shape.climbReads(d);
     }
+    EXPECT_LE(worst, 1e-7) << name;
+    std::cout << name << ": " << points.size() << " points, the climb reads " << double(reads) / kDirections
+              << " a direction, stops at most " << worst << " m short\n";
   }
 }
 
