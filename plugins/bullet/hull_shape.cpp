@@ -102,10 +102,11 @@ void HullShape::buildGraph(const std::vector<btVector3>& points) {
     const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
     return *hi - *lo;
   };
-  if (!climbAgreesWithScan(btVector3(extent(x_), extent(y_), extent(z_))
-                               .length())) {  // a graph that misses a vertex: GJK scans
+  const double size = btVector3(extent(x_), extent(y_), extent(z_)).length();
+  if (!climbAgreesWithScan(size)) {  // a graph that misses a vertex: GJK scans, no graph kept
     first_neighbor_.clear();
     neighbors_.clear();
+    start_of_cell_.clear();
   }
 }
 
