@@ -1,6 +1,7 @@
 find_package(assimp REQUIRED)
 add_subdirectory(mesh_loader)
 add_subdirectory(hull_reduction)
+add_subdirectory(mesh_slabs)
 add_subdirectory(xml_document)
 if(VARPLAN_BUILD_FUZZERS)  # the fuzz build needs only the readers the fuzz targets call
   add_subdirectory(planar_chain)

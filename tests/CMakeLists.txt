@@ -94,6 +94,7 @@ add_executable(varplan_tests ${thread_test_sources}
   plugins/spatial_backend_test.cpp
   plugins/urdf_model_test.cpp
   plugins/bullet_hull_shape_test.cpp
+  plugins/mesh_slabs_test.cpp
   core/variational_test.cpp
   core/push_out_test.cpp
   core/smooth_penalty_test.cpp
@@ -104,7 +105,7 @@ add_executable(varplan_tests ${thread_test_sources}
 target_include_directories(varplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(varplan_tests PRIVATE ${test_defs})
 target_link_libraries(varplan_tests PRIVATE
-  varplan_planar_chain_model varplan_planar_polygon_backend varplan_sbl_planner varplan_spheres_backend varplan_mesh_loader
+  varplan_planar_chain_model varplan_planar_polygon_backend varplan_sbl_planner varplan_spheres_backend varplan_mesh_loader varplan_mesh_slabs
   varplan_bullet_backend varplan_fcl_backend varplan_urdf_model varplan_cli GTest::gtest_main)
 # The bullet hull shape's test includes Bullet (double precision, as the plugin builds it).
 find_package(PkgConfig REQUIRED)

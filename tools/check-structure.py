@@ -73,6 +73,7 @@ def plugin_allows(name, header, local):
         "cache_file.h": ("spheres", "mesh_loader"),  # the mesh_loader helper's cache files
         "xml_document.h": ("spheres", "urdf", "xml_document"),
         "hull_reduction.h": ("fcl", "bullet", "hull_reduction"),
+        "mesh_slabs.h": ("fcl", "bullet", "mesh_slabs"),
     }
     return name.split("/")[1] in helpers.get(header, ())
 

@@ -9,9 +9,12 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -19,6 +22,7 @@
 #include "bullet_kept_hull.h"
 #include "hull_shape.h"
 #include "mesh_loader.h"
+#include "mesh_slabs.h"
 
 namespace varplan::bullet_backend {
 namespace {
@@ -95,6 +99,81 @@ std::unique_ptr<btConvexHullShape> hullShape(const std::vector<Eigen::Vector3d>&
 std::unique_ptr<btConvexHullShape> hull(const std::vector<Eigen::Vector3d>& points, Aabb& box,
                                         double& margin) {
   return hullShape(points, hullVertices(points), box, margin);
+}
+
+/** The mesh's hull vertices, kept between runs with the mesh: the hull of a heavy mesh costs
+ *  more than loading it (the UR5's 40,000-triangle gripper parts). */
+std::vector<Eigen::Vector3d> meshHullVertices(const mesh::TriangleMesh& mesh) {
+  static const std::string derivation = "bullet hull vertices 1, Bullet " + std::to_string(btGetVersion());
+  return mesh::cachedDerivedPoints(derivation, mesh.vertices, hullVertices);
+}
+
+/** The volume and area of the points' convex hull by Bullet's hull computer (0 when flat). */
+mesh::HullMeasure hullMeasure(const std::vector<Eigen::Vector3d>& points) {
+  mesh::HullMeasure measure;
+  if (points.size() < 4) return measure;
+  btConvexHullComputer hull;
+  hull.compute(points.front().data(), int(sizeof(Eigen::Vector3d)), int(points.size()), 0.0, 0.0);
+  if (hull.vertices.size() < 4) return measure;
+  const btVector3 centre = hull.vertices[0];
+  for (int f = 0; f < hull.faces.size(); ++f) {  // each face fanned from its first vertex
+    const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
+    const btVector3 p0 = hull.vertices[first->getSourceVertex()];
+    for (const btConvexHullComputer::Edge* e = first->getNextEdgeOfFace();
+         e->getTargetVertex() != first->getSourceVertex(); e = e->getNextEdgeOfFace()) {
+      const btVector3 p1 = hull.vertices[e->getSourceVertex()], p2 = hull.vertices[e->getTargetVertex()];
+      measure.volume += std::abs((p0 - centre).dot((p1 - centre).cross(p2 - centre))) / 6.0;
+      measure.area += 0.5 * (p1 - p0).cross(p2 - p0).length();
+    }
+  }
+  return measure;
+}
+
+/** The hull vertices of each slab of the mesh (planSlabs()) as one list of points: (slab
+ *  count, 0, 0), each slab's vertex count as (n, 0, 0), then the slabs' vertices in turn; one
+ *  slab, the whole hull, when the mesh stays one hull. */
+std::vector<Eigen::Vector3d> packedSlabHulls(const mesh::TriangleMesh& mesh) {
+  const std::vector<Eigen::Vector3d> whole = meshHullVertices(mesh);
+  const mesh::SlabPlan plan = mesh::planSlabs(mesh, hullMeasure(whole), hullMeasure);
+  std::vector<std::vector<Eigen::Vector3d>> slabs;
+  if (plan.slabs == 1) slabs.push_back(whole);
+  for (const std::vector<Eigen::Vector3d>& points : mesh::slabPoints(mesh, plan.axis, plan.slabs)) {
+    if (plan.slabs > 1 && !points.empty()) slabs.push_back(hullVertices(points));  // every point counts
+  }
+  std::vector<Eigen::Vector3d> out{Eigen::Vector3d(double(slabs.size()), 0.0, 0.0)};
+  for (const auto& slab : slabs) out.emplace_back(double(slab.size()), 0.0, 0.0);
+  for (const auto& slab : slabs) out.insert(out.end(), slab.begin(), slab.end());
+  return out;
+}
+
+/** The slabs' vertex sets of a packed list, or nothing when the list is not one. */
+std::optional<std::vector<std::vector<Eigen::Vector3d>>> unpackedSlabHulls(
+    const std::vector<Eigen::Vector3d>& packed) {
+  if (packed.empty()) return std::nullopt;
+  const double count = packed[0].x();
+  if (!(count >= 1.0 && count <= double(packed.size()) && count == std::floor(count))) return std::nullopt;
+  std::vector<std::vector<Eigen::Vector3d>> slabs(static_cast<std::size_t>(count));
+  std::size_t next = 1 + slabs.size();
+  for (std::size_t i = 0; i < slabs.size(); ++i) {
+    const double size = packed[i + 1].x();
+    if (!(size >= 0.0 && size == std::floor(size) && double(next) + size <= double(packed.size())))
+      return std::nullopt;
+    slabs[i].assign(packed.begin() + std::ptrdiff_t(next),
+                    packed.begin() + std::ptrdiff_t(next + std::size_t(size)));
+    next += std::size_t(size);
+  }
+  if (next != packed.size()) return std::nullopt;
+  return slabs;
+}
+
+/** packedSlabHulls(), kept between runs. */
+std::vector<std::vector<Eigen::Vector3d>> slabHulls(const mesh::TriangleMesh& mesh) {
+  static const std::string derivation = "bullet slab hulls 3, Bullet " + std::to_string(btGetVersion());
+  const std::vector<Eigen::Vector3d> packed = mesh::cachedDerivedPoints(
+      derivation + ", triangles " + std::to_string(mesh::trianglesHash(mesh)), mesh.vertices,
+      [&mesh](const std::vector<Eigen::Vector3d>&) { return packedSlabHulls(mesh); });
+  if (auto slabs = unpackedSlabHulls(packed)) return *slabs;
+  return *unpackedSlabHulls(packedSlabHulls(mesh));  // a cache entry that does not unpack: computed
 }
 
 /** The farthest point of a shape's margin-free core along a world direction. */
@@ -175,8 +254,23 @@ BulletBackend::BulletBackend(const RobotModel& robot, const World& world, const 
 
 BulletBackend::~BulletBackend() = default;
 
-std::string BulletBackend::approximationOf(const BodyRef&, const Shape& shape) const {
-  return std::holds_alternative<Mesh>(shape) ? "convex hull of the mesh" : "";
+std::string BulletBackend::approximationOf(const BodyRef& body, const Shape& shape) const {
+  if (!std::holds_alternative<Mesh>(shape)) return "";
+  const auto slabs = slabs_.find({int(body.kind), body.index, body.body});
+  if (slabs == slabs_.end()) return "convex hull of the mesh";
+  return "convex hulls of the mesh's " + std::to_string(slabs->second) + " slabs";
+}
+
+std::vector<SolidPart> BulletBackend::modelledParts(const SolidPart& part, const BodyRef& owner) {
+  const auto* m = std::get_if<Mesh>(&part.shape);
+  if (!m) return {part};
+  const std::vector<std::vector<Eigen::Vector3d>> slabs = slabHulls(*mesh::loadMesh(m->file, m->scale));
+  if (slabs.size() <= 1) return {part};
+  slabs_[{int(owner.kind), owner.index, owner.body}] = int(slabs.size());
+  std::vector<SolidPart> parts;
+  for (const std::vector<Eigen::Vector3d>& vertices : slabs)
+    parts.push_back({ConvexPrism{vertices, {}}, part.pose});
+  return parts;
 }
 
 Aabb BulletBackend::addGeometry(const SolidShape& shape) {
@@ -208,11 +302,7 @@ Aabb BulletBackend::addGeometry(const SolidShape& shape) {
     box = *primitiveBounds(*c);
   } else if (const auto* m = std::get_if<Mesh>(&shape)) {
     const auto loaded = mesh::loadMesh(m->file, m->scale);
-    // The hull of a heavy mesh costs more than loading it (the UR5's 40,000-triangle gripper
-    // parts): kept between runs with the mesh, keyed by the Bullet that computed it.
-    static const std::string derivation = "bullet hull vertices 1, Bullet " + std::to_string(btGetVersion());
-    const std::vector<Eigen::Vector3d> vertices =
-        mesh::cachedDerivedPoints(derivation, loaded->vertices, hullVertices);
+    const std::vector<Eigen::Vector3d> vertices = meshHullVertices(*loaded);
     solid.shape = hullShape(loaded->vertices, vertices, box, solid.outset);
     solid.coarse = coarseHull(vertices);
     has_coarse_ = has_coarse_ || solid.coarse != nullptr;

@@ -2,7 +2,9 @@
 /** \file
  * \brief Collision backend on Bullet 3.24 (double precision): GJK-EPA pair queries.
  */
+#include <map>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 #include "varplan/kit/spatial/part_backend.h"
@@ -39,6 +41,8 @@ class BulletBackend final : public PartBackend {
   std::string approximationOf(const BodyRef& body, const Shape& shape) const override;
 
  protected:
+  /** A mesh whose hull is much larger than it: the hulls of its slabs (mesh_slabs.h). */
+  std::vector<SolidPart> modelledParts(const SolidPart& part, const BodyRef& owner) override;
   Aabb addGeometry(const SolidShape& shape) override;
   PairDistance pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                             const Eigen::Isometry3d& pose_b) const override;
@@ -63,6 +67,7 @@ class BulletBackend final : public PartBackend {
                                     const btTransform& tb);
 
   std::vector<Solid> solids_;
+  std::map<std::tuple<int, int, int>, int> slabs_;  ///< (kind, index, body) -> its mesh's slabs, if cut
   double coarse_tolerance_ = kDefaultCoarseTolerance;
   bool has_coarse_ = false;
 };

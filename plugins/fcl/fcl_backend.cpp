@@ -11,6 +11,7 @@
 #include <fcl/narrowphase/detail/convexity_based_algorithm/minkowski_diff.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "convex_hull.h"
 #include "fcl_kept_hull.h"
 #include "mesh_loader.h"
+#include "mesh_slabs.h"
 #include "varplan/kit/spatial/penetration_depth.h"
 
 namespace varplan::fcl_backend {
@@ -50,6 +52,106 @@ std::string meshKey(const Mesh& mesh) {
          " " + std::to_string(mesh.scale.z());
 }
 
+/** The volume and area of the points' hull by qhull (0 where it has none). */
+mesh::HullMeasure qhullMeasure(const std::vector<Eigen::Vector3d>& points) {
+  mesh::HullMeasure measure;
+  const std::optional<ConvexHull> hull = convexHull(points);
+  if (!hull) return measure;
+  for (const auto& t : hull->triangles) {  // outward triangles: the divergence theorem
+    const Eigen::Vector3d &a = hull->vertices[std::size_t(t[0])], &b = hull->vertices[std::size_t(t[1])],
+                          &c = hull->vertices[std::size_t(t[2])];
+    measure.volume += a.dot(b.cross(c)) / 6.0;
+    measure.area += 0.5 * (b - a).cross(c - a).norm();
+  }
+  return measure;
+}
+
+/** The mesh's hull by qhull, or nothing for a flat mesh. qhull on a heavy mesh (the UR5's
+ *  115,000-vertex sensor) costs a second: kept between runs. */
+std::optional<mesh::TriangleMesh> meshHull(const mesh::TriangleMesh& triangles) {
+  static const std::string derivation = std::string("fcl convex hull 1, qhull ") + qhullVersion();
+  return mesh::cachedDerivedMesh(derivation, triangles.vertices,
+                                 [](const std::vector<Eigen::Vector3d>& points) {
+                                   std::optional<mesh::TriangleMesh> out;
+                                   if (auto computed = convexHull(points))
+                                     out = mesh::TriangleMesh{computed->vertices, computed->triangles};
+                                   return out;
+                                 });
+}
+
+/** The hulls of the mesh's slabs (mesh::planSlabs) as one mesh: a vertex (slab count, 0, 0),
+ *  a vertex (vertex count, triangle count, 0) a slab, then the slabs' vertices and triangles
+ *  in turn, indices into the whole list. One slab, the whole hull, when the mesh stays one
+ *  hull or a slab has no solid hull. */
+mesh::TriangleMesh packedSlabHulls(const mesh::TriangleMesh& triangles, const mesh::TriangleMesh& whole) {
+  const mesh::SlabPlan plan = mesh::planSlabs(triangles, qhullMeasure(whole.vertices), qhullMeasure);
+  std::vector<mesh::TriangleMesh> slabs;
+  for (const std::vector<Eigen::Vector3d>& points : mesh::slabPoints(triangles, plan.axis, plan.slabs)) {
+    if (plan.slabs == 1 || points.empty()) continue;
+    const std::optional<ConvexHull> hull = convexHull(points);
+    if (!hull) {  // a flat slab: the whole hull instead
+      slabs.clear();
+      break;
+    }
+    slabs.push_back({hull->vertices, hull->triangles});
+  }
+  if (slabs.empty()) slabs.push_back(whole);
+  mesh::TriangleMesh packed;
+  packed.vertices.emplace_back(double(slabs.size()), 0.0, 0.0);
+  for (const auto& slab : slabs)
+    packed.vertices.emplace_back(double(slab.vertices.size()), double(slab.triangles.size()), 0.0);
+  for (const auto& slab : slabs) {
+    const int offset = int(packed.vertices.size());
+    packed.vertices.insert(packed.vertices.end(), slab.vertices.begin(), slab.vertices.end());
+    for (const auto& t : slab.triangles)
+      packed.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  }
+  return packed;
+}
+
+/** The slabs of a packed mesh, or nothing when it is not one. */
+std::optional<std::vector<ConvexPrism>> unpackedSlabHulls(const mesh::TriangleMesh& packed) {
+  const auto whole = [](double x) { return x >= 0.0 && x == std::floor(x); };
+  if (packed.vertices.empty() || !whole(packed.vertices[0].x()) || packed.vertices[0].x() < 1.0 ||
+      packed.vertices[0].x() >= double(packed.vertices.size()))
+    return std::nullopt;
+  std::vector<ConvexPrism> slabs(std::size_t(packed.vertices[0].x()));
+  std::size_t vertex = 1 + slabs.size(), triangle = 0;
+  for (std::size_t i = 0; i < slabs.size(); ++i) {
+    const Eigen::Vector3d counts = packed.vertices[i + 1];
+    if (!whole(counts.x()) || !whole(counts.y()) ||
+        double(vertex) + counts.x() > double(packed.vertices.size()) ||
+        double(triangle) + counts.y() > double(packed.triangles.size()))
+      return std::nullopt;
+    const auto first = packed.vertices.begin() + std::ptrdiff_t(vertex);
+    slabs[i].vertices.assign(first, first + std::ptrdiff_t(counts.x()));
+    for (std::size_t t = 0; t < std::size_t(counts.y()); ++t) {
+      std::array<int, 3> local = packed.triangles[triangle + t];
+      for (int& index : local) {
+        index -= int(vertex);
+        if (index < 0 || index >= int(counts.x())) return std::nullopt;
+      }
+      slabs[i].triangles.push_back(local);
+    }
+    vertex += std::size_t(counts.x());
+    triangle += std::size_t(counts.y());
+  }
+  if (vertex != packed.vertices.size() || triangle != packed.triangles.size()) return std::nullopt;
+  return slabs;
+}
+
+/** packedSlabHulls(), kept between runs, unpacked. */
+std::vector<ConvexPrism> slabHulls(const mesh::TriangleMesh& triangles, const mesh::TriangleMesh& whole) {
+  static const std::string derivation = std::string("fcl slab hulls 2, qhull ") + qhullVersion();
+  const std::optional<mesh::TriangleMesh> packed = mesh::cachedDerivedMesh(
+      derivation + ", triangles " + std::to_string(mesh::trianglesHash(triangles)), triangles.vertices,
+      [&](const std::vector<Eigen::Vector3d>&) { return std::optional(packedSlabHulls(triangles, whole)); });
+  if (packed) {
+    if (auto slabs = unpackedSlabHulls(*packed)) return *slabs;
+  }
+  return *unpackedSlabHulls(packedSlabHulls(triangles, whole));  // an entry that does not unpack: computed
+}
+
 }  // namespace
 
 FclBackend::FclBackend(const RobotModel& robot, const World& world, const CollisionOptions& options)
@@ -62,23 +164,32 @@ FclBackend::FclBackend(const RobotModel& robot, const World& world, const Collis
 
 FclBackend::~FclBackend() = default;
 
-std::string FclBackend::approximationOf(const BodyRef&, const Shape& shape) const {
+std::string FclBackend::approximationOf(const BodyRef& body, const Shape& shape) const {
   const auto* mesh = std::get_if<Mesh>(&shape);
+  const auto slabs = slabs_.find({int(body.kind), body.index, body.body});
+  if (mesh && slabs != slabs_.end())
+    return "convex hulls of the mesh's " + std::to_string(slabs->second) + " slabs";
   return mesh && hulled_files_.count(meshKey(*mesh)) ? "convex hull of the mesh" : "";
+}
+
+std::vector<SolidPart> FclBackend::modelledParts(const SolidPart& part, const BodyRef& owner) {
+  const auto* m = std::get_if<Mesh>(&part.shape);
+  if (!m || !hull_meshes_) return {part};
+  const auto triangles = mesh::loadMesh(m->file, m->scale);
+  const std::optional<mesh::TriangleMesh> whole = meshHull(*triangles);
+  if (!whole) return {part};  // a flat mesh keeps its triangles
+  const std::vector<ConvexPrism> slabs = slabHulls(*triangles, *whole);
+  if (slabs.size() <= 1) return {part};
+  slabs_[{int(owner.kind), owner.index, owner.body}] = int(slabs.size());
+  std::vector<SolidPart> parts;
+  for (const ConvexPrism& slab : slabs) parts.push_back({slab, part.pose});
+  return parts;
 }
 
 Geometry FclBackend::meshGeometry(const Mesh& mesh, Aabb& box, Coarse& coarse) {
   const auto triangles = mesh::loadMesh(mesh.file, mesh.scale);
   for (const Eigen::Vector3d& v : triangles->vertices) box.extend(v);
-  // qhull on a heavy mesh (the UR5's 115,000-vertex sensor) costs a second: kept between runs.
-  static const std::string derivation = std::string("fcl convex hull 1, qhull ") + qhullVersion();
-  const std::optional<mesh::TriangleMesh> hull = mesh::cachedDerivedMesh(
-      derivation, triangles->vertices, [](const std::vector<Eigen::Vector3d>& points) {
-        std::optional<mesh::TriangleMesh> out;
-        if (auto computed = convexHull(points))
-          out = mesh::TriangleMesh{computed->vertices, computed->triangles};
-        return out;
-      });
+  const std::optional<mesh::TriangleMesh> hull = meshHull(*triangles);
   if (hull) coarse = coarseHull(hull->vertices);  // holds the mesh either way
   if (hull && hull_meshes_) {
     hulled_files_.insert(meshKey(mesh));

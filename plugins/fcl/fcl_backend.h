@@ -3,9 +3,11 @@
  * \brief Collision backend on FCL 0.7: primitives as FCL shapes, meshes as convex hulls
  *  (by default) or as OBBRSS BVHs of their triangles.
  */
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "varplan/kit/spatial/part_backend.h"
@@ -45,6 +47,8 @@ class FclBackend final : public PartBackend {
   static constexpr double kDefaultCoarseTolerance = 0.01;
 
  protected:
+  /** With hulls, a mesh whose hull is much larger than it: the hulls of its slabs (mesh_slabs.h). */
+  std::vector<SolidPart> modelledParts(const SolidPart& part, const BodyRef& owner) override;
   Aabb addGeometry(const SolidShape& shape) override;
   PairDistance pairDistance(int geometry_a, const Eigen::Isometry3d& pose_a, int geometry_b,
                             const Eigen::Isometry3d& pose_b) const override;
@@ -68,8 +72,9 @@ class FclBackend final : public PartBackend {
   bool has_coarse_ = false;
   std::vector<Coarse> coarse_;  ///< per geometry; no shape where it has none
   std::vector<std::shared_ptr<fcl::CollisionGeometry<double>>> geometries_;
-  std::vector<bool> is_mesh_;           ///< a triangle BVH (no depth in FCL 0.7)
-  std::set<std::string> hulled_files_;  ///< mesh files modelled by their hulls
+  std::vector<bool> is_mesh_;                       ///< a triangle BVH (no depth in FCL 0.7)
+  std::set<std::string> hulled_files_;              ///< mesh files modelled by their hulls
+  std::map<std::tuple<int, int, int>, int> slabs_;  ///< (kind, index, body) -> its mesh's slabs, if cut
 };
 
 }  // namespace varplan::fcl_backend

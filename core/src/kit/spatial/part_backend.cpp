@@ -24,6 +24,15 @@ std::vector<SolidPart> solidParts(const Body& body, double thickness) {
   return parts;
 }
 
+std::vector<SolidPart> PartBackend::modelledPartsOf(const Body& body, double thickness,
+                                                    const BodyRef& owner) {
+  std::vector<SolidPart> parts;
+  for (const SolidPart& solid : solidParts(body, thickness)) {
+    for (SolidPart& piece : modelledParts(solid, owner)) parts.push_back(std::move(piece));
+  }
+  return parts;
+}
+
 PartBackend::PartBackend(const RobotModel& robot, const World& world, const CollisionOptions& options)
     : CollisionBackend(robot, world, options) {}
 
@@ -39,18 +48,18 @@ void PartBackend::buildParts() {
   for (int link = 0; link < robot().linkCount(); ++link) {
     const std::vector<Body>& bodies = robot().linkBodies(link);
     for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
-      const std::vector<SolidPart> parts = solidParts(bodies[std::size_t(b)], thickness);
+      const BodyRef owner{BodyRef::Kind::RobotLink, link, b};
+      const std::vector<SolidPart> parts = modelledPartsOf(bodies[std::size_t(b)], thickness, owner);
       pieces[{link, b}] = static_cast<int>(parts.size());
       for (const SolidPart& part : parts) {
         const int id = static_cast<int>(robot_parts_.size() + obstacle_parts_.size());
-        const BodyRef owner{BodyRef::Kind::RobotLink, link, b};
         const Aabb box = addRobotGeometry(part.shape, owner);
         robot_parts_.push_back({owner, id, part.pose, box});
       }
     }
   }
   auto add_obstacle = [&](const Body& body, BodyRef owner) {
-    for (const SolidPart& part : solidParts(body, thickness)) {
+    for (const SolidPart& part : modelledPartsOf(body, thickness, owner)) {
       const int id = static_cast<int>(robot_parts_.size() + obstacle_parts_.size());
       const Aabb box = addGeometry(part.shape);
       obstacle_parts_.push_back({owner, id, part.pose, box});

@@ -52,6 +52,13 @@ class PartBackend : public CollisionBackend {
   PartBackend(const RobotModel& robot, const World& world, const CollisionOptions& options);
   void buildParts();
 
+  /** \brief The parts a backend models one solid part by (of a robot body or an obstacle):
+   *  the part itself by default; a backend may cut a concave mesh into convex pieces whose
+   *  union contains it (bullet: the hulls of its slabs). Called before addGeometry(). */
+  virtual std::vector<SolidPart> modelledParts(const SolidPart& part, const BodyRef& owner) {
+    (void)owner;
+    return {part};
+  }
   /** \brief Stores the backend's geometry for a solid and returns its bounds in its frame. */
   virtual Aabb addGeometry(const SolidShape& shape) = 0;
   /** \brief The same for a solid of a robot link (owner: its body), for backends that model
@@ -105,6 +112,8 @@ class PartBackend : public CollisionBackend {
     std::vector<Aabb> boxes;  ///< world frame
     PairQueue queue;
   };
+  /** The body's solid parts (solidParts()), each as modelledParts() models it. */
+  std::vector<SolidPart> modelledPartsOf(const Body& body, double thickness, const BodyRef& owner);
   Scratch& poseRobotParts(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context) const;
   DistanceResult query(const std::vector<Eigen::Isometry3d>& link_poses, QueryContext& context,
                        double stop_at, double ignore_above) const;
