@@ -69,7 +69,7 @@ def plugin_allows(name, header, local):
     if re.match(r"varplan/(plugin|kit)/", header):
         return True
     helpers = {
-        "mesh_loader.h": ("fcl", "bullet", "spheres", "urdf", "mesh_loader"),
+        "mesh_loader.h": ("fcl", "bullet", "spheres", "urdf", "mesh_loader", "mesh_slabs"),
         "cache_file.h": ("spheres", "mesh_loader"),  # the mesh_loader helper's cache files
         "xml_document.h": ("spheres", "urdf", "xml_document"),
         "hull_reduction.h": ("fcl", "bullet", "hull_reduction"),
