@@ -4,6 +4,7 @@ add_library(varplan_core SHARED
   src/kit/loading/mesh_uri.cpp
   src/kit/loading/source_locator.cpp
   src/kit/loading/yaml_fields.cpp
+  src/kit/parallel/worker_pool.cpp
   src/kit/planar/planar_geometry.cpp
   src/kit/solver/finite_difference_equations.cpp
   src/kit/solver/relaxation.cpp

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mesh_refinement.h"
+#include "varplan/kit/parallel/worker_pool.h"
 #include "varplan/plugin/path_utils.h"
 
 namespace varplan {
@@ -141,18 +142,45 @@ PotentialValue VariationalBvp::potential(double d) const {
   return paperPotential(d, settings_.c1, settings_.c2, settings_.d0);
 }
 
-DistanceResult VariationalBvp::distanceWithGradient(const Configuration& q) const {
+const DistanceResult* VariationalBvp::remembered(const Configuration& q) const {
   for (const Remembered& entry : memo_) {
-    if (entry.q == q) return entry.result;
+    if (entry.q == q) return &entry.result;
   }
-  DistanceResult d = checker_.backend().distance(q, true);
+  return nullptr;
+}
+
+void VariationalBvp::remember(const Configuration& q, const DistanceResult& d) const {
   if (memo_.size() < static_cast<std::size_t>(mesh_.size())) {
     memo_.push_back({q, d});
   } else if (!memo_.empty()) {
     memo_[memo_next_] = {q, d};
     memo_next_ = (memo_next_ + 1) % memo_.size();
   }
+}
+
+DistanceResult VariationalBvp::distanceWithGradient(const Configuration& q) const {
+  if (const DistanceResult* known = remembered(q)) return *known;
+  DistanceResult d = checker_.backend().distance(q, true);
+  remember(q, d);
   return d;
+}
+
+std::vector<Eigen::VectorXd> VariationalBvp::rhsAt(const std::vector<Eigen::VectorXd>& states) const {
+  std::vector<std::size_t> missing;  // the states whose distance the memo lacks
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    if (!remembered(states[k].head(dof_))) missing.push_back(k);
+  }
+  std::vector<DistanceResult> found(missing.size());
+  WorkerPool::shared().forEach(missing.size(), [&](std::size_t i) {
+    found[i] = checker_.backend().distance(states[missing[i]].head(dof_), true);
+  });
+  for (std::size_t i = 0; i < missing.size(); ++i) {
+    if (!remembered(states[missing[i]].head(dof_))) remember(states[missing[i]].head(dof_), found[i]);
+  }
+  std::vector<Eigen::VectorXd> out;
+  out.reserve(states.size());
+  for (const Eigen::VectorXd& z : states) out.push_back(rhs(z));
+  return out;
 }
 
 Eigen::VectorXd VariationalBvp::potentialGradient(const Configuration& q) const {

@@ -9,6 +9,13 @@ BoundaryValueProblem::~BoundaryValueProblem() = default;
 
 void BoundaryValueProblem::project(Eigen::MatrixXd&) const {}
 
+std::vector<Eigen::VectorXd> BoundaryValueProblem::rhsAt(const std::vector<Eigen::VectorXd>& states) const {
+  std::vector<Eigen::VectorXd> out;
+  out.reserve(states.size());
+  for (const Eigen::VectorXd& z : states) out.push_back(rhs(z));
+  return out;
+}
+
 bool BoundaryValueProblem::admissible(const Eigen::MatrixXd&) const {
   return true;
 }

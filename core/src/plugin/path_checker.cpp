@@ -1,11 +1,14 @@
 #include "varplan/plugin/path_checker.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <deque>
 #include <limits>
 #include <queue>
 #include <stdexcept>
+
+#include "varplan/kit/parallel/worker_pool.h"
 
 namespace varplan {
 namespace {
@@ -45,6 +48,30 @@ double certifyingDistance(const Interval& piece, double sm, const SegmentRates& 
   const double needed = std::max({sampled, 2.0 * certified + left.rate(rates) * (tm - piece.t0) - piece.d0,
                                   2.0 * certified + right.rate(rates) * (piece.t1 - tm) - piece.d1});
   return needed + 1e-9 * (1.0 + std::abs(needed));
+}
+
+/** A piece's midpoint as segmentKeeps() reads it: where, the distance it needs (exact below
+ *  what would certify both halves, that value above it) and the local sweep rate there. */
+struct Midpoint {
+  double t = 0.0, distance = 0.0, rate = 0.0;
+};
+
+/** Pieces of one bisection level at least this many: their midpoints on the worker pool. */
+constexpr std::size_t kPiecesForWorkers = 8;
+
+template <class RateAt>
+Midpoint keptMidpoint(const Interval& piece, const Configuration& a, const Configuration& b,
+                      const SegmentRates& rates, double sampled, double certified, const RobotModel& robot,
+                      const CollisionBackend& backend, const RateAt& rate_at) {
+  Midpoint m;
+  m.t = 0.5 * (piece.t0 + piece.t1);
+  const std::vector<Eigen::Isometry3d> poses = robot.linkPoses(a + m.t * (b - a));
+  m.rate = rate_at(poses);
+  // Exact below `enough`; above it, `enough` itself: a lower bound that decides as the
+  // exact distance would, both halves certified.
+  const double enough = certifyingDistance(piece, m.rate, rates, sampled, certified);
+  m.distance = std::min(backend.distanceBelowAt(poses, enough).distance, enough);
+  return m;
 }
 
 }  // namespace
@@ -112,29 +139,43 @@ bool PathChecker::segmentKeeps(const Configuration& a, double da, const Configur
   if (da <= sampled || db <= sampled || stop_.shouldStop()) return false;
   const Eigen::VectorXd travel = (b - a).cwiseAbs();
   const SegmentRates rates{sweep_bounds_.dot(travel), travel.sum()};
-  // First in, first out: every midpoint of one level before the next (bisection order).
-  std::deque<Interval> pending{{0.0, da, localRate(a, travel), 1.0, db, localRate(b, travel)}};
+  // Level by level: every midpoint of one level before the next (bisection order); a wide
+  // level's midpoints on the worker pool. The verdict is the one the pieces in order give.
+  std::vector<Interval> level{{0.0, da, localRate(a, travel), 1.0, db, localRate(b, travel)}}, open;
   std::size_t evaluations = 0;
-  while (!pending.empty()) {
-    const Interval piece = pending.front();
-    pending.pop_front();
-    if (piece.lowerBound(rates) > certified) continue;
-    // A piece that sweeps less than the certification tolerance and is still unresolved
-    // comes within that tolerance of the certified clearance: refuse it rather than refine without
-    // end (a grazing segment otherwise costs sweep / distance evaluations).
-    if (piece.rate(rates) * (piece.t1 - piece.t0) < kAbsTolerance) return false;
-    if (++evaluations > kMaxEvaluationsPerSegment) return false;  // not certifiable: refuse
-    if (outOfTime(evaluations)) return false;
-    const double tm = 0.5 * (piece.t0 + piece.t1);
-    const std::vector<Eigen::Isometry3d> poses = robot_.linkPoses(a + tm * (b - a));
-    const double sm = localRate(poses, travel);
-    // Exact below `enough`; above it, `enough` itself: a lower bound that decides as the
-    // exact distance would, both halves certified.
-    const double enough = certifyingDistance(piece, sm, rates, sampled, certified);
-    const double dm = std::min(backend_.distanceBelowAt(poses, enough).distance, enough);
-    if (dm <= sampled) return false;
-    pending.push_back({piece.t0, piece.d0, piece.s0, tm, dm, sm});
-    pending.push_back({tm, dm, sm, piece.t1, piece.d1, piece.s1});
+  while (!level.empty()) {
+    open.clear();
+    for (const Interval& piece : level) {
+      if (piece.lowerBound(rates) > certified) continue;
+      // A piece that sweeps less than the certification tolerance and is still unresolved
+      // comes within that tolerance of the certified clearance: refuse it rather than refine
+      // without end (a grazing segment otherwise costs sweep / distance evaluations).
+      if (piece.rate(rates) * (piece.t1 - piece.t0) < kAbsTolerance) return false;
+      if (++evaluations > kMaxEvaluationsPerSegment) return false;  // not certifiable: refuse
+      if (outOfTime(evaluations)) return false;
+      open.push_back(piece);
+    }
+    std::vector<Midpoint> mids(open.size());
+    std::atomic<bool> refused{false};
+    auto evaluate = [&](std::size_t i) {
+      if (refused.load(std::memory_order_relaxed)) return;  // the verdict is known: refused
+      mids[i] =
+          keptMidpoint(open[i], a, b, rates, sampled, certified, robot_, backend_,
+                       [&](const std::vector<Eigen::Isometry3d>& poses) { return localRate(poses, travel); });
+      if (mids[i].distance <= sampled) refused.store(true, std::memory_order_relaxed);
+    };
+    if (open.size() >= kPiecesForWorkers) {
+      WorkerPool::shared().forEach(open.size(), evaluate);
+    } else {
+      for (std::size_t i = 0; i < open.size() && !refused.load(); ++i) evaluate(i);
+    }
+    if (refused.load()) return false;
+    level.clear();
+    for (std::size_t i = 0; i < open.size(); ++i) {
+      const Interval& piece = open[i];
+      level.push_back({piece.t0, piece.d0, piece.s0, mids[i].t, mids[i].distance, mids[i].rate});
+      level.push_back({mids[i].t, mids[i].distance, mids[i].rate, piece.t1, piece.d1, piece.s1});
+    }
   }
   return true;
 }
@@ -198,6 +239,14 @@ ContinuousDistance PathChecker::pathDistance(const Path& path) const {
   return pathDistance(path, std::numeric_limits<double>::infinity());
 }
 
+std::vector<double> PathChecker::pointDistances(const Path& path, std::vector<double> known) const {
+  known.resize(path.size(), std::numeric_limits<double>::quiet_NaN());
+  WorkerPool::shared().forEach(path.size(), [&](std::size_t k) {
+    if (std::isnan(known[k])) known[k] = distance(path[k]);
+  });
+  return known;
+}
+
 ContinuousDistance PathChecker::pathDistance(const Path& path, double enough) const {
   if (path.empty()) throw std::invalid_argument("PathChecker::pathDistance: empty path");
   ContinuousDistance best;
@@ -208,21 +257,26 @@ ContinuousDistance PathChecker::pathDistance(const Path& path, double enough) co
     return best;
   }
   best.lower_bound = best.upper_bound = std::numeric_limits<double>::infinity();
-  // Every vertex first: the least of them bounds how far any segment needs refining.
-  std::vector<double> distances(path.size());
-  double known_upper = enough;
-  for (std::size_t k = 0; k < path.size(); ++k) {
-    distances[k] = distance(path[k]);
-    known_upper = std::min(known_upper, distances[k]);
-  }
+  // Every vertex first: the least of them bounds how far any segment needs refining. The
+  // segments then refine independently (on the worker pool), each to within tolerance of that
+  // bound or of its own least distance: the answer is the same whatever the threads.
+  const std::vector<double> distances = pointDistances(path, {});
+  const double known_upper = std::min(enough, *std::min_element(distances.begin(), distances.end()));
+  std::vector<ContinuousDistance> pieces(path.size() - 1);
+  std::atomic<std::size_t> colliding{pieces.size()};  // the first segment found colliding
+  WorkerPool::shared().forEach(pieces.size(), [&](std::size_t k) {
+    if (k > colliding.load()) return;  // past a collision: its answer is not read
+    pieces[k] = segmentDistance(path[k], distances[k], path[k + 1], distances[k + 1], known_upper);
+    if (pieces[k].collides()) {
+      for (std::size_t seen = colliding.load(); k < seen && !colliding.compare_exchange_weak(seen, k);) {
+      }
+    }
+  });
   std::size_t evaluations = path.size();
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    ContinuousDistance piece =
-        segmentDistance(path[k], distances[k], path[k + 1], distances[k + 1], known_upper);
-    evaluations += piece.evaluations - 2;
-    known_upper = std::min(known_upper, piece.upper_bound);
-    if (piece.lower_bound < best.lower_bound) {
-      best = std::move(piece);
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    evaluations += pieces[k].evaluations - 2;
+    if (pieces[k].lower_bound < best.lower_bound) {
+      best = std::move(pieces[k]);
       best.segment = k;
     }
     if (best.collides()) break;
@@ -245,26 +299,31 @@ PathVerdict PathChecker::pathKeepsFrom(const Path& path, double sampled, double 
   for (const Configuration& q : path) {
     if (!robot_.withinLimits(q)) return {};
   }
-  std::vector<double> distances(path.size(), std::numeric_limits<double>::quiet_NaN());
-  auto distanceOf = [&](std::size_t k) {
-    if (std::isnan(distances[k])) distances[k] = distance(path[k]);
-    return distances[k];
-  };
   // A refusing point names a segment it ends; a single point has none.
   auto segmentEnding = [&](std::size_t k) {
     return path.size() >= 2 ? std::min(k, path.size() - 2) : PathVerdict::kNone;
   };
-  auto segmentKept = [&](std::size_t k) {
-    return segmentKeeps(path[k], distanceOf(k), path[k + 1], distanceOf(k + 1), sampled, certified);
-  };
   const bool look_first = first != PathVerdict::kNone && first + 1 < path.size();
-  if (look_first && !segmentKept(first)) return {false, first};
-  for (std::size_t k = 0; k < path.size(); ++k) {  // every point before any bisection
-    if (distanceOf(k) <= sampled) return {false, segmentEnding(k)};
+  std::vector<double> ends(path.size(), std::numeric_limits<double>::quiet_NaN());
+  if (look_first) {
+    ends[first] = distance(path[first]);
+    ends[first + 1] = distance(path[first + 1]);
+    if (!segmentKeeps(path[first], ends[first], path[first + 1], ends[first + 1], sampled, certified))
+      return {false, first};
   }
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    if (!(look_first && k == first) && !segmentKept(k)) return {false, k};
+  const std::vector<double> distances = pointDistances(path, std::move(ends));  // before any bisection
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (distances[k] <= sampled) return {false, segmentEnding(k)};
   }
+  // The segments on the worker pool; the verdict names the first that refuses, as in order.
+  std::atomic<std::size_t> refused{PathVerdict::kNone};
+  WorkerPool::shared().forEach(path.size() - 1, [&](std::size_t k) {
+    if ((look_first && k == first) || k > refused.load()) return;
+    if (segmentKeeps(path[k], distances[k], path[k + 1], distances[k + 1], sampled, certified)) return;
+    for (std::size_t seen = refused.load(); k < seen && !refused.compare_exchange_weak(seen, k);) {
+    }
+  });
+  if (refused.load() != PathVerdict::kNone) return {false, refused.load()};
   return {true, PathVerdict::kNone};
 }
 

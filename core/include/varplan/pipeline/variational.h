@@ -69,6 +69,9 @@ class VariationalBvp final : public BoundaryValueProblem {
   int stateSize() const override { return 2 * dof_; }
   const Eigen::VectorXd& mesh() const override { return mesh_; }
   Eigen::VectorXd rhs(const Eigen::VectorXd& z) const override;
+  /** The distances (and gradients) the states need and the memo lacks on the worker pool,
+   *  then rhs() at each: the same values as rhs() in turn. */
+  std::vector<Eigen::VectorXd> rhsAt(const std::vector<Eigen::VectorXd>& states) const override;
   /** \brief [[0, I], [-s W^-1 H, 0]] with H = P''(d) grad d grad d^T + P'(d) hess d, the
    *  Hessian of d by central differences of its analytic gradient (s = +1 paper, -1 penalty). */
   Eigen::MatrixXd rhsJacobian(const Eigen::VectorXd& z) const override;
@@ -104,6 +107,9 @@ class VariationalBvp final : public BoundaryValueProblem {
   int dof_;
   Eigen::VectorXd inverse_weights_;
   double clearance_floor_;
+  /** q's entry of the memo, or null. */
+  const DistanceResult* remembered(const Configuration& q) const;
+  void remember(const Configuration& q, const DistanceResult& d) const;
   /** The distance and its gradient at q, from the memo when asked at these very bits lately. */
   DistanceResult distanceWithGradient(const Configuration& q) const;
 

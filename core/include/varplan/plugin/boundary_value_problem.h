@@ -27,6 +27,10 @@ class BoundaryValueProblem {
   virtual const Eigen::VectorXd& mesh() const = 0;
   /** \brief Right-hand side g(z). */
   virtual Eigen::VectorXd rhs(const Eigen::VectorXd& z) const = 0;
+  /** \brief rhs() at every state, in order (what fdeResidual asks at the segments' midpoints);
+   *  a problem may compute their costly parts together: VariationalBvp queries the distances
+   *  on the worker pool. By default rhs() at each in turn. */
+  virtual std::vector<Eigen::VectorXd> rhsAt(const std::vector<Eigen::VectorXd>& states) const;
   /** \brief Jacobian dg/dz (n x n). */
   virtual Eigen::MatrixXd rhsJacobian(const Eigen::VectorXd& z) const = 0;
   /** \brief Components of z held at their given values at u_1 (eq. 17) and at u_M (eq. 18). */

@@ -3,6 +3,7 @@
  * \brief Validity of configurations and certified continuous checks of paths.
  */
 #include <cstddef>
+#include <vector>
 
 #include "varplan/plugin/collision_backend.h"
 #include "varplan/plugin/robot_model.h"
@@ -110,6 +111,8 @@ class PathChecker {
   double localRate(const Configuration& q, const Eigen::VectorXd& travel) const;
   /** The distance at q and the local rate there, from one forward kinematics. */
   double sample(const Configuration& q, const Eigen::VectorXd& travel, double& rate) const;
+  /** The distance at every point, on the worker pool; those `known` holds (not NaN) kept. */
+  std::vector<double> pointDistances(const Path& path, std::vector<double> known) const;
   /** Whether the stop condition holds, looked at every kEvaluationsPerStopCheck evaluations. */
   bool outOfTime(std::size_t evaluations) const;
 

@@ -64,10 +64,13 @@ Eigen::VectorXd fdeResidual(const BoundaryValueProblem& problem, const Eigen::Ma
   const int n = problem.stateSize();
   const int m = static_cast<int>(u.size());
   Eigen::VectorXd residual(n * (m - 1));
+  std::vector<Eigen::VectorXd> mids;
+  mids.reserve(static_cast<std::size_t>(std::max(m - 1, 0)));
+  for (int k = 1; k < m; ++k) mids.push_back(0.5 * (Z.col(k) + Z.col(k - 1)));
+  const std::vector<Eigen::VectorXd> g = problem.rhsAt(mids);
   for (int k = 1; k < m; ++k) {
     const double h = u[k] - u[k - 1];
-    const Eigen::VectorXd mid = 0.5 * (Z.col(k) + Z.col(k - 1));
-    residual.segment(n * (k - 1), n) = Z.col(k) - Z.col(k - 1) - h * problem.rhs(mid);
+    residual.segment(n * (k - 1), n) = Z.col(k) - Z.col(k - 1) - h * g[std::size_t(k - 1)];
   }
   return residual;
 }
