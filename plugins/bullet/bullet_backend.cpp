@@ -151,7 +151,7 @@ std::optional<std::vector<std::vector<Eigen::Vector3d>>> unpackedSlabHulls(
     const std::vector<Eigen::Vector3d>& packed) {
   if (packed.empty()) return std::nullopt;
   const double count = packed[0].x();
-  if (!(count >= 1.0 && count <= double(packed.size()) && count == std::floor(count))) return std::nullopt;
+  if (!(count >= 1.0 && count < double(packed.size()) && count == std::floor(count))) return std::nullopt;
   std::vector<std::vector<Eigen::Vector3d>> slabs(static_cast<std::size_t>(count));
   std::size_t next = 1 + slabs.size();
   for (std::size_t i = 0; i < slabs.size(); ++i) {
