@@ -51,11 +51,13 @@ add_test(NAME cli.bench_shards_merge
           ${PROJECT_SOURCE_DIR}/problems/planar/two_link_one_obstacle.yaml)
 set_tests_properties(cli.bench_shards_merge PROPERTIES TIMEOUT 300)
 # Results are the same whatever the threads (the worker pool of the continuous checks and the
-# relaxation's residual): a planar and a spatial plan with 1 and 4 threads.
+# relaxation's residual): a planar plan and a Panda plan (spheres, bullet) with 1 and 4 threads,
+# each a fraction of a second, so that the sanitizer builds meet no time limit either.
 add_test(NAME cli.same_result_whatever_the_threads
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/threads_determinism_test.py $<TARGET_FILE:varplan>
           ${PROJECT_SOURCE_DIR}/problems/planar/six_link_five_obstacles.yaml
-          ${PROJECT_SOURCE_DIR}/problems/spatial/seven_dof_shelf.yaml)
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/good/panda_sphere_file.yaml
+          "${CMAKE_CURRENT_SOURCE_DIR}/data/good/panda_sphere_file.yaml|--set|plugins.collision=bullet")
 set_tests_properties(cli.same_result_whatever_the_threads PROPERTIES TIMEOUT 300)
 set(thread_test_sources core/multi_start_test.cpp core/plugin_registry_test.cpp core/worker_pool_test.cpp)
 if(VARPLAN_SANITIZE_THREAD)

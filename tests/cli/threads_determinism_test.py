@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Results are the same whatever the threads: `varplan plan` with VARPLAN_THREADS=1 (no worker
-threads) and =4 writes the same result JSON, bit for bit, but for the stages' time_s.
-Usage: threads_determinism_test.py VARPLAN PROBLEM..."""
+threads) and =4 writes the same result JSON, bit for bit, but for the stages' time_s. Each
+PROBLEM may carry plan arguments after '|' (problem.yaml|--set|plugins.collision=bullet). The
+problems must plan well within their time limits, also in the sanitizer builds: a run cut by
+a clock is not repeatable. Usage: threads_determinism_test.py VARPLAN PROBLEM..."""
 import json
 import os
 import subprocess
@@ -18,7 +20,8 @@ def without_times(value):
 
 def plan(varplan, problem, threads):
     env = dict(os.environ, VARPLAN_THREADS=str(threads))
-    out = subprocess.run([varplan, "plan", problem, "--quiet"], env=env, capture_output=True, text=True, check=True)
+    file, *extra = problem.split("|")
+    out = subprocess.run([varplan, "plan", file, "--quiet"] + extra, env=env, capture_output=True, text=True)
     return without_times(json.loads(out.stdout))
 
 
@@ -27,7 +30,10 @@ def main():
     failed = 0
     for problem in problems:
         one, four = plan(varplan, problem, 1), plan(varplan, problem, 4)
-        if one != four:
+        if one["status"] != "success":
+            print(f"{problem}: {one['status']} ({one.get('message') or one.get('error')}): it should plan")
+            failed += 1
+        elif one != four:
             print(f"{problem}: the results differ with 1 and 4 threads")
             failed += 1
         else:
