@@ -1,7 +1,6 @@
 #include "varplan/plugin/path_checker.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -58,6 +57,8 @@ struct Midpoint {
 
 /** Pieces of one bisection level at least this many: their midpoints on the worker pool. */
 constexpr std::size_t kPiecesForWorkers = 8;
+/** Segments pathKeepsFrom() checks together on the worker pool before it looks for a refusal. */
+constexpr std::size_t kSegmentsPerBatch = 8;
 
 template <class RateAt>
 Midpoint keptMidpoint(const Interval& piece, const Configuration& a, const Configuration& b,
@@ -156,20 +157,22 @@ bool PathChecker::segmentKeeps(const Configuration& a, double da, const Configur
       open.push_back(piece);
     }
     std::vector<Midpoint> mids(open.size());
-    std::atomic<bool> refused{false};
     auto evaluate = [&](std::size_t i) {
-      if (refused.load(std::memory_order_relaxed)) return;  // the verdict is known: refused
       mids[i] =
           keptMidpoint(open[i], a, b, rates, sampled, certified, robot_, backend_,
                        [&](const std::vector<Eigen::Isometry3d>& poses) { return localRate(poses, travel); });
-      if (mids[i].distance <= sampled) refused.store(true, std::memory_order_relaxed);
     };
-    if (open.size() >= kPiecesForWorkers) {
+    bool refused = false;
+    if (open.size() >= kPiecesForWorkers) {  // the whole level: what is queried never depends on the threads
       WorkerPool::shared().forEach(open.size(), evaluate);
+      for (const Midpoint& m : mids) refused = refused || m.distance <= sampled;
     } else {
-      for (std::size_t i = 0; i < open.size() && !refused.load(); ++i) evaluate(i);
+      for (std::size_t i = 0; i < open.size() && !refused; ++i) {
+        evaluate(i);
+        refused = mids[i].distance <= sampled;
+      }
     }
-    if (refused.load()) return false;
+    if (refused) return false;
     level.clear();
     for (std::size_t i = 0; i < open.size(); ++i) {
       const Interval& piece = open[i];
@@ -263,14 +266,9 @@ ContinuousDistance PathChecker::pathDistance(const Path& path, double enough) co
   const std::vector<double> distances = pointDistances(path, {});
   const double known_upper = std::min(enough, *std::min_element(distances.begin(), distances.end()));
   std::vector<ContinuousDistance> pieces(path.size() - 1);
-  std::atomic<std::size_t> colliding{pieces.size()};  // the first segment found colliding
+  // Every segment, even past a collision: what a plan queries never depends on the threads.
   WorkerPool::shared().forEach(pieces.size(), [&](std::size_t k) {
-    if (k > colliding.load()) return;  // past a collision: its answer is not read
     pieces[k] = segmentDistance(path[k], distances[k], path[k + 1], distances[k + 1], known_upper);
-    if (pieces[k].collides()) {
-      for (std::size_t seen = colliding.load(); k < seen && !colliding.compare_exchange_weak(seen, k);) {
-      }
-    }
   });
   std::size_t evaluations = path.size();
   for (std::size_t k = 0; k < pieces.size(); ++k) {
@@ -315,15 +313,22 @@ PathVerdict PathChecker::pathKeepsFrom(const Path& path, double sampled, double 
   for (std::size_t k = 0; k < path.size(); ++k) {
     if (distances[k] <= sampled) return {false, segmentEnding(k)};
   }
-  // The segments on the worker pool; the verdict names the first that refuses, as in order.
-  std::atomic<std::size_t> refused{PathVerdict::kNone};
-  WorkerPool::shared().forEach(path.size() - 1, [&](std::size_t k) {
-    if ((look_first && k == first) || k > refused.load()) return;
-    if (segmentKeeps(path[k], distances[k], path[k + 1], distances[k + 1], sampled, certified)) return;
-    for (std::size_t seen = refused.load(); k < seen && !refused.compare_exchange_weak(seen, k);) {
+  // The segments on the worker pool, kSegmentsPerBatch at a time, stopping after a batch that
+  // refuses: the verdict names the first refusing segment, as in order, and what is queried
+  // never depends on the threads.
+  const std::size_t segments = path.size() - 1;
+  for (std::size_t begin = 0; begin < segments; begin += kSegmentsPerBatch) {
+    const std::size_t count = std::min(kSegmentsPerBatch, segments - begin);
+    std::vector<char> kept(count, 1);
+    WorkerPool::shared().forEach(count, [&](std::size_t i) {
+      const std::size_t k = begin + i;
+      if (look_first && k == first) return;
+      kept[i] = segmentKeeps(path[k], distances[k], path[k + 1], distances[k + 1], sampled, certified);
+    });
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!kept[i]) return {false, begin + i};
     }
-  });
-  if (refused.load() != PathVerdict::kNone) return {false, refused.load()};
+  }
   return {true, PathVerdict::kNone};
 }
 
