@@ -74,6 +74,7 @@ def plugin_allows(name, header, local):
         "xml_document.h": ("spheres", "urdf", "xml_document"),
         "hull_reduction.h": ("fcl", "bullet", "hull_reduction"),
         "mesh_slabs.h": ("fcl", "bullet", "mesh_slabs"),
+        "slab_cache.h": ("fcl", "bullet", "mesh_slabs"),
     }
     return name.split("/")[1] in helpers.get(header, ())
 

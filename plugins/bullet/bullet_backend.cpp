@@ -23,6 +23,7 @@
 #include "hull_shape.h"
 #include "mesh_loader.h"
 #include "mesh_slabs.h"
+#include "slab_cache.h"
 
 namespace varplan::bullet_backend {
 namespace {
@@ -129,51 +130,25 @@ mesh::HullMeasure hullMeasure(const std::vector<Eigen::Vector3d>& points) {
   return measure;
 }
 
-/** The hull vertices of each slab of the mesh (planSlabs()) as one list of points: (slab
- *  count, 0, 0), each slab's vertex count as (n, 0, 0), then the slabs' vertices in turn; one
- *  slab, the whole hull, when the mesh stays one hull. */
-std::vector<Eigen::Vector3d> packedSlabHulls(const mesh::TriangleMesh& mesh) {
-  const std::vector<Eigen::Vector3d> whole = meshHullVertices(mesh);
-  const mesh::SlabPlan plan = mesh::planSlabs(mesh, hullMeasure(whole), hullMeasure);
-  std::vector<std::vector<Eigen::Vector3d>> slabs;
-  if (plan.slabs == 1) slabs.push_back(whole);
-  for (const std::vector<Eigen::Vector3d>& points : mesh::slabPoints(mesh, plan.axis, plan.slabs)) {
-    if (plan.slabs > 1 && !points.empty()) slabs.push_back(hullVertices(points));  // every point counts
-  }
-  std::vector<Eigen::Vector3d> out{Eigen::Vector3d(double(slabs.size()), 0.0, 0.0)};
-  for (const auto& slab : slabs) out.emplace_back(double(slab.size()), 0.0, 0.0);
-  for (const auto& slab : slabs) out.insert(out.end(), slab.begin(), slab.end());
-  return out;
-}
-
-/** The slabs' vertex sets of a packed list, or nothing when the list is not one. */
-std::optional<std::vector<std::vector<Eigen::Vector3d>>> unpackedSlabHulls(
-    const std::vector<Eigen::Vector3d>& packed) {
-  if (packed.empty()) return std::nullopt;
-  const double count = packed[0].x();
-  if (!(count >= 1.0 && count < double(packed.size()) && count == std::floor(count))) return std::nullopt;
-  std::vector<std::vector<Eigen::Vector3d>> slabs(static_cast<std::size_t>(count));
-  std::size_t next = 1 + slabs.size();
-  for (std::size_t i = 0; i < slabs.size(); ++i) {
-    const double size = packed[i + 1].x();
-    if (!(size >= 0.0 && size == std::floor(size) && double(next) + size <= double(packed.size())))
-      return std::nullopt;
-    slabs[i].assign(packed.begin() + std::ptrdiff_t(next),
-                    packed.begin() + std::ptrdiff_t(next + std::size_t(size)));
-    next += std::size_t(size);
-  }
-  if (next != packed.size()) return std::nullopt;
-  return slabs;
-}
-
-/** packedSlabHulls(), kept between runs. */
+/** The hull vertices of each slab of the mesh (mesh::planSlabs()); one slab, the whole hull,
+ *  when the mesh stays one hull. Kept between runs. */
 std::vector<std::vector<Eigen::Vector3d>> slabHulls(const mesh::TriangleMesh& mesh) {
   static const std::string derivation = "bullet slab hulls 3, Bullet " + std::to_string(btGetVersion());
-  const std::vector<Eigen::Vector3d> packed = mesh::cachedDerivedPoints(
-      derivation + ", triangles " + std::to_string(mesh::trianglesHash(mesh)), mesh.vertices,
-      [&mesh](const std::vector<Eigen::Vector3d>&) { return packedSlabHulls(mesh); });
-  if (auto slabs = unpackedSlabHulls(packed)) return *slabs;
-  return *unpackedSlabHulls(packedSlabHulls(mesh));  // a cache entry that does not unpack: computed
+  const auto cut = [&mesh] {
+    const std::vector<Eigen::Vector3d> whole = meshHullVertices(mesh);
+    const mesh::SlabPlan plan = mesh::planSlabs(mesh, hullMeasure(whole), hullMeasure);
+    std::vector<mesh::TriangleMesh> slabs;
+    if (plan.slabs == 1) slabs.push_back({whole, {}});
+    for (const std::vector<Eigen::Vector3d>& points : mesh::slabPoints(mesh, plan.axis, plan.slabs)) {
+      if (plan.slabs > 1 && !points.empty())
+        slabs.push_back({hullVertices(points), {}});  // every point counts
+    }
+    return slabs;
+  };
+  std::vector<std::vector<Eigen::Vector3d>> out;
+  for (mesh::TriangleMesh& slab : mesh::cachedPieces(derivation, mesh, false, cut))
+    out.push_back(std::move(slab.vertices));
+  return out;
 }
 
 /** The farthest point of a shape's margin-free core along a world direction. */

@@ -20,6 +20,7 @@
 #include "fcl_kept_hull.h"
 #include "mesh_loader.h"
 #include "mesh_slabs.h"
+#include "slab_cache.h"
 #include "varplan/kit/spatial/penetration_depth.h"
 
 namespace varplan::fcl_backend {
@@ -79,77 +80,26 @@ std::optional<mesh::TriangleMesh> meshHull(const mesh::TriangleMesh& triangles) 
                                  });
 }
 
-/** The hulls of the mesh's slabs (mesh::planSlabs) as one mesh: a vertex (slab count, 0, 0),
- *  a vertex (vertex count, triangle count, 0) a slab, then the slabs' vertices and triangles
- *  in turn, indices into the whole list. One slab, the whole hull, when the mesh stays one
- *  hull or a slab has no solid hull. */
-mesh::TriangleMesh packedSlabHulls(const mesh::TriangleMesh& triangles, const mesh::TriangleMesh& whole) {
-  const mesh::SlabPlan plan = mesh::planSlabs(triangles, qhullMeasure(whole.vertices), qhullMeasure);
-  std::vector<mesh::TriangleMesh> slabs;
-  for (const std::vector<Eigen::Vector3d>& points : mesh::slabPoints(triangles, plan.axis, plan.slabs)) {
-    if (plan.slabs == 1 || points.empty()) continue;
-    const std::optional<ConvexHull> hull = convexHull(points);
-    if (!hull) {  // a flat slab: the whole hull instead
-      slabs.clear();
-      break;
-    }
-    slabs.push_back({hull->vertices, hull->triangles});
-  }
-  if (slabs.empty()) slabs.push_back(whole);
-  mesh::TriangleMesh packed;
-  packed.vertices.emplace_back(double(slabs.size()), 0.0, 0.0);
-  for (const auto& slab : slabs)
-    packed.vertices.emplace_back(double(slab.vertices.size()), double(slab.triangles.size()), 0.0);
-  for (const auto& slab : slabs) {
-    const int offset = int(packed.vertices.size());
-    packed.vertices.insert(packed.vertices.end(), slab.vertices.begin(), slab.vertices.end());
-    for (const auto& t : slab.triangles)
-      packed.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-  }
-  return packed;
-}
-
-/** The slabs of a packed mesh, or nothing when it is not one. */
-std::optional<std::vector<ConvexPrism>> unpackedSlabHulls(const mesh::TriangleMesh& packed) {
-  const auto whole = [](double x) { return x >= 0.0 && x == std::floor(x); };
-  if (packed.vertices.empty() || !whole(packed.vertices[0].x()) || packed.vertices[0].x() < 1.0 ||
-      packed.vertices[0].x() >= double(packed.vertices.size()))
-    return std::nullopt;
-  std::vector<ConvexPrism> slabs(std::size_t(packed.vertices[0].x()));
-  std::size_t vertex = 1 + slabs.size(), triangle = 0;
-  for (std::size_t i = 0; i < slabs.size(); ++i) {
-    const Eigen::Vector3d counts = packed.vertices[i + 1];
-    if (!whole(counts.x()) || !whole(counts.y()) ||
-        double(vertex) + counts.x() > double(packed.vertices.size()) ||
-        double(triangle) + counts.y() > double(packed.triangles.size()))
-      return std::nullopt;
-    const auto first = packed.vertices.begin() + std::ptrdiff_t(vertex);
-    slabs[i].vertices.assign(first, first + std::ptrdiff_t(counts.x()));
-    for (std::size_t t = 0; t < std::size_t(counts.y()); ++t) {
-      std::array<int, 3> local = packed.triangles[triangle + t];
-      for (int& index : local) {
-        index -= int(vertex);
-        if (index < 0 || index >= int(counts.x())) return std::nullopt;
-      }
-      slabs[i].triangles.push_back(local);
-    }
-    vertex += std::size_t(counts.x());
-    triangle += std::size_t(counts.y());
-  }
-  if (vertex != packed.vertices.size() || triangle != packed.triangles.size()) return std::nullopt;
-  return slabs;
-}
-
-/** packedSlabHulls(), kept between runs, unpacked. */
+/** The hulls of the mesh's slabs (mesh::planSlabs); one slab, the whole hull, when the mesh
+ *  stays one hull or a slab has no solid hull. Kept between runs. */
 std::vector<ConvexPrism> slabHulls(const mesh::TriangleMesh& triangles, const mesh::TriangleMesh& whole) {
   static const std::string derivation = std::string("fcl slab hulls 2, qhull ") + qhullVersion();
-  const std::optional<mesh::TriangleMesh> packed = mesh::cachedDerivedMesh(
-      derivation + ", triangles " + std::to_string(mesh::trianglesHash(triangles)), triangles.vertices,
-      [&](const std::vector<Eigen::Vector3d>&) { return std::optional(packedSlabHulls(triangles, whole)); });
-  if (packed) {
-    if (auto slabs = unpackedSlabHulls(*packed)) return *slabs;
-  }
-  return *unpackedSlabHulls(packedSlabHulls(triangles, whole));  // an entry that does not unpack: computed
+  const auto cut = [&] {
+    const mesh::SlabPlan plan = mesh::planSlabs(triangles, qhullMeasure(whole.vertices), qhullMeasure);
+    std::vector<mesh::TriangleMesh> slabs;
+    for (const std::vector<Eigen::Vector3d>& points : mesh::slabPoints(triangles, plan.axis, plan.slabs)) {
+      if (plan.slabs == 1 || points.empty()) continue;
+      const std::optional<ConvexHull> hull = convexHull(points);
+      if (!hull) return std::vector<mesh::TriangleMesh>{whole};  // a flat slab: the whole hull instead
+      slabs.push_back({hull->vertices, hull->triangles});
+    }
+    if (slabs.empty()) slabs.push_back(whole);
+    return slabs;
+  };
+  std::vector<ConvexPrism> out;
+  for (mesh::TriangleMesh& slab : mesh::cachedPieces(derivation, triangles, true, cut))
+    out.push_back({std::move(slab.vertices), std::move(slab.triangles)});
+  return out;
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // less than the mesh's single hull and no less than the mesh; the Panda's nearly convex links stay one hull;
 // and the UR5 configuration a MotionBenchMaker problem starts from, where the single hulls of forearm and
 // wrist_2 overlapped by 8 mm, is free for bullet's and fcl's hull models as for fcl on the true triangles,
-// neither's distance above the truth.
+// neither's distance above the truth. The packed form the cache keeps the pieces in unpacks to them and
+// refuses an entry whose counts or indices do not describe pieces.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -13,6 +14,7 @@
 #include "convex_hull.h"
 #include "mesh_loader.h"
 #include "mesh_slabs.h"
+#include "slab_cache.h"
 #include "support/installed_plugins.h"
 #include "support/mbm_scene.h"
 
@@ -116,6 +118,69 @@ TEST(MeshSlabs, TheUr5StartOfTableUnderPick0028IsFreeAsOnTheTrueTriangles) {
     EXPECT_GT(modelled.distance, 0.0) << name << ": " << hulls->describe(modelled);
     EXPECT_LE(modelled.distance, truth.distance + 1e-6) << name << ": " << exact->describe(truth);
   }
+}
+
+std::vector<mesh::TriangleMesh> twoPieces() {
+  const mesh::TriangleMesh tetrahedron{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                                       {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
+  const mesh::TriangleMesh points{{{2, 0, 0}, {3, 0, 0}, {2, 1, 0}}, {}};  // a piece without triangles
+  return {tetrahedron, points};
+}
+
+TEST(SlabCache, PackedPiecesUnpackToThemselves) {
+  const auto pieces = twoPieces();
+  const auto unpacked = mesh::unpackedPieces(mesh::packedPieces(pieces));
+  ASSERT_TRUE(unpacked);
+  ASSERT_EQ(unpacked->size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ((*unpacked)[i].vertices, pieces[i].vertices);
+    EXPECT_EQ((*unpacked)[i].triangles, pieces[i].triangles);
+  }
+}
+
+TEST(SlabCache, AnEntryThatDoesNotDescribePiecesIsRefused) {
+  const mesh::TriangleMesh good = mesh::packedPieces(twoPieces());
+  const auto refused = [](mesh::TriangleMesh packed) { return !mesh::unpackedPieces(packed).has_value(); };
+  EXPECT_TRUE(refused({}));
+  auto changed = good;
+  changed.vertices[0].x() = 0.0;  // no piece
+  EXPECT_TRUE(refused(changed));
+  changed = good, changed.vertices[0].x() = 1.5;  // not a count
+  EXPECT_TRUE(refused(changed));
+  changed = good, changed.vertices[0].x() = 40.0;  // more pieces than vertices
+  EXPECT_TRUE(refused(changed));
+  changed = good, changed.vertices[1].x() = 5.0;  // the first piece runs into the second
+  EXPECT_TRUE(refused(changed));
+  changed = good, changed.vertices[2].y() = 1.0;  // a triangle the list does not hold
+  EXPECT_TRUE(refused(changed));
+  changed = good, changed.triangles[0][1] = 7;  // a triangle into the second piece
+  EXPECT_TRUE(refused(changed));
+  changed = good, changed.vertices.emplace_back(0, 0, 0);  // a vertex no piece uses
+  EXPECT_TRUE(refused(changed));
+}
+
+TEST(SlabCache, PiecesAreKeptBetweenRunsWithAndWithoutTriangles) {
+  const auto directory = std::filesystem::temp_directory_path() / "varplan_slab_cache_test";
+  std::filesystem::remove_all(directory);
+  const mesh::TriangleMesh mesh = twoPieces()[0];
+  for (const bool with_triangles : {true, false}) {
+    int computed = 0;
+    const auto compute = [&] {
+      ++computed;
+      auto pieces = twoPieces();
+      if (!with_triangles) pieces[0].triangles.clear();
+      return pieces;
+    };
+    const auto first = mesh::cachedPieces("test " + std::to_string(with_triangles), mesh, with_triangles,
+                                          compute, directory);
+    const auto second = mesh::cachedPieces("test " + std::to_string(with_triangles), mesh, with_triangles,
+                                           compute, directory);
+    EXPECT_EQ(computed, 1) << with_triangles;
+    ASSERT_EQ(second.size(), first.size());
+    EXPECT_EQ(second[0].vertices, first[0].vertices);
+    EXPECT_EQ(second[0].triangles, first[0].triangles);
+  }
+  std::filesystem::remove_all(directory);
 }
 
 }  // namespace
