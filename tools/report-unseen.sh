@@ -3,7 +3,7 @@
 # staged (docs/benchmarks.md, "Problems nobody staged"): tools/import-unseen-mbm.sh's seeded draw
 # (seed 2026, 3 problems of each of the 7 scene kinds, Panda and UR5), one `varplan bench` run
 # (1 seed, the defaults: bullet), every path audited by fcl on the meshes' true triangles, then
-# tools/versus-ompl.py's and tools/clearance-report.py's tables. Needs the archives of
+# tools/report-tables.sh's tables. Needs the archives of
 # ../shared/data/problems/mbm_vamp; without them it says so and exits 0.
 # Usage: bash tools/report-unseen.sh [OUT] (build/unseen)
 set -euo pipefail
@@ -17,8 +17,6 @@ $varplan bench "${problems[@]}" --seeds 1 --quiet --pipelines default,ompl:RRTCo
   --rows "$out/rows.jsonl" --summary "$out/summary.md" > /dev/null
 for robot in panda ur5; do
   grep "_${robot}_" "$out/rows.jsonl" > "$out/${robot}_rows.jsonl" || true
-  echo; echo "## MotionBenchMaker $robot (unseen: seed 2026, 3 a scene kind), audited by fcl on the triangles"
-  /usr/bin/python3 tools/versus-ompl.py --from-rows "$out/${robot}_rows.jsonl" --absolute
-  echo; echo "Clearance kept where free space allows"; echo
-  /usr/bin/python3 tools/clearance-report.py "$out/${robot}_rows.jsonl" --backend bullet
+  bash tools/report-tables.sh "$out/${robot}_rows.jsonl" \
+    "MotionBenchMaker $robot (unseen: seed 2026, 3 a scene kind), audited by fcl on the triangles" --backend bullet
 done

@@ -3,7 +3,7 @@
 # `varplan bench` run of the default pipeline and ompl:RRTConnect+simplifyMax (1 seed, the
 # defaults, every path audited) on the report half of the generated planar set
 # (p060-p119) and on every staged MotionBenchMaker Panda and UR5 problem (bullet), then
-# tools/versus-ompl.py's and tools/clearance-report.py's tables. Usage: bash tools/report-versus-ompl.sh [OUT] (build/report)
+# tools/report-tables.sh's tables. Usage: bash tools/report-versus-ompl.sh [OUT] (build/report)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-build/report}
@@ -17,14 +17,8 @@ $varplan bench "${planar[@]}" --seeds 1 --quiet --pipelines $pipelines \
   --rows "$out/planar_rows.jsonl" --summary "$out/planar_summary.md" > /dev/null
 $varplan bench "${spatial[@]}" --seeds 1 --quiet --backend bullet --pipelines $pipelines \
   --rows "$out/mbm_rows.jsonl" --summary "$out/mbm_summary.md" > /dev/null
-echo "## Planar, report half (p060-p119)"
-/usr/bin/python3 tools/versus-ompl.py --from-rows "$out/planar_rows.jsonl" --absolute
-echo; echo "Clearance kept where free space allows (least distance over min(target, start, goal clearance))"; echo
-/usr/bin/python3 tools/clearance-report.py "$out/planar_rows.jsonl"
+bash tools/report-tables.sh "$out/planar_rows.jsonl" "Planar, report half (p060-p119)"
 for robot in panda ur5; do
   grep "_${robot}_" "$out/mbm_rows.jsonl" > "$out/${robot}_rows.jsonl" || true
-  echo; echo "## MotionBenchMaker $robot (staged problems, bullet)"
-  /usr/bin/python3 tools/versus-ompl.py --from-rows "$out/${robot}_rows.jsonl" --absolute
-  echo; echo "Clearance kept where free space allows"; echo
-  /usr/bin/python3 tools/clearance-report.py "$out/${robot}_rows.jsonl" --backend bullet
+  bash tools/report-tables.sh "$out/${robot}_rows.jsonl" "MotionBenchMaker $robot (staged problems, bullet)" --backend bullet
 done
