@@ -32,7 +32,7 @@ def plan(build, problem, core, extra):
     except json.JSONDecodeError:
         result = {}
     stages = [v for v in result.values() if isinstance(v, dict) and "time_s" in v]
-    final = result.get("optimized", {})
+    final = result.get("optimized") or {}  # null when no stage optimised (no seed)
     key = (result.get("status"), round(final.get("path_length", -1.0), 9),
            round(final.get("min_distance", -1.0), 9))
     return {"wall": wall, "stages": sum(s["time_s"] for s in stages),
